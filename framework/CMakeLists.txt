@@ -1,0 +1,42 @@
+configure_file(include/saferpath/version.h.in
+               ${PROJECT_BINARY_DIR}/generated/include/saferpath/version.h @ONLY)
+
+add_library(saferpath_core SHARED
+  src/camera_model.cpp
+  src/config_error.cpp
+  src/config_loader.cpp
+  src/config_node.cpp
+  src/config_schemas.cpp
+  src/config_validation.cpp
+  src/geometry.cpp
+  src/interfaces.cpp
+  src/logger.cpp
+  src/parameters.cpp
+  src/pipeline.cpp
+  src/pipeline_document.cpp
+  src/plugin_registry.cpp
+  src/random.cpp
+  src/robot_description.cpp
+  src/score_field.cpp
+  src/stage_timings.cpp
+  src/trajectory.cpp
+  src/unicycle.cpp
+  src/value_types.cpp
+)
+add_library(saferpath::core ALIAS saferpath_core)
+set_target_properties(saferpath_core PROPERTIES
+  OUTPUT_NAME saferpath_core
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${SAFERPATH_ABI_MAJOR}
+  EXPORT_NAME core)
+target_include_directories(saferpath_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(saferpath_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(saferpath_core
+  PUBLIC opencv_core
+  PRIVATE opencv_imgproc opencv_calib3d yaml-cpp ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:saferpath_warnings>)
+target_compile_features(saferpath_core PUBLIC cxx_std_17)
+
+add_subdirectory(cli)

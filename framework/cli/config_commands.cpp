@@ -1,0 +1,39 @@
+// saferpath validate FILE | config dump FILE
+#include <iostream>
+
+#include "commands.h"
+#include "exit_codes.h"
+#include "saferpath/config_validation.h"
+#include "saferpath/pipeline_document.h"
+
+namespace saferpath::cli {
+namespace {
+
+std::string one_file(const Arguments& args, const char* command) {
+  if (args.positional.size() != 1) throw UsageError(std::string(command) + " takes one FILE");
+  return args.positional[0];
+}
+
+}  // namespace
+
+int validate(const Arguments& args) {
+  const std::string file = one_file(args, "validate");
+  PluginRegistry registry(Logger(LogLevel::kError));
+  const PipelineDocument doc = load_pipeline_document(file, args.values("--set"), registry);
+  const Parameters& p = doc.parameters.get_section("pipeline");
+  std::cout << file << ": valid; robot " << doc.robot.name << "; pipeline " << p.get_plugin("guidance").plugin
+            << " -> " << p.get_plugin("mapper").plugin << " -> " << p.get_plugin("refiner").plugin << " -> "
+            << p.get_plugin("supervisor").plugin << " -> " << p.get_plugin("tracker").plugin << "\n";
+  return kExitOk;
+}
+
+int config_dump(const Arguments& args) {
+  const std::string file = one_file(args, "config dump");
+  PluginRegistry registry(Logger(LogLevel::kError));
+  const PipelineDocument doc = load_pipeline_document(file, args.values("--set"), registry);
+  std::cout << "# resolved from " << file << " (extends expanded, overrides applied, defaults filled)\n"
+            << to_yaml(to_config_node(doc.parameters));
+  return kExitOk;
+}
+
+}  // namespace saferpath::cli

@@ -1,0 +1,85 @@
+// The saferpath command line tool. See docs/cli.md for commands and exit codes.
+#include <iostream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "exit_codes.h"
+#include "saferpath/config_error.h"
+#include "saferpath/plugin_registry.h"
+#include "saferpath/version.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: saferpath COMMAND [ARGS]
+
+commands:
+  plugins list                      list the plugins found on the plugin path
+  plugins describe NAME [--interface KIND]
+                                    show a plugin's parameters (defaults, units, bounds)
+  validate FILE [--set k=v ...]     check a pipeline file; every problem with file:line:column
+  config dump FILE [--set k=v ...]  print the resolved config (extends expanded, defaults filled)
+  config reference                  print the configuration reference (docs/configuration.md)
+  dry-run FILE [--frames N] [--frame-rate HZ] [--control-rate HZ] [--set k=v ...]
+                                    run a pipeline over synthetic frames with a kinematic robot
+  --version                         print the version
+  --help                            print this help
+
+plugins are searched in $SAFERPATH_PLUGIN_PATH (':'-separated), the file's plugin_paths:, and the
+folder installed with saferpath.
+exit codes: 0 ok, 1 usage, 2 invalid configuration, 3 plugin error, 4 runtime error.
+)";
+
+int run(const std::vector<std::string>& words) {
+  using namespace saferpath::cli;
+  if (words.empty()) {
+    std::cerr << kUsage;
+    return kExitUsage;
+  }
+  const std::string& command = words[0];
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::cout << kUsage;
+    return kExitOk;
+  }
+  if (command == "--version") {
+    std::cout << "saferpath " SAFERPATH_VERSION_STRING " (plugin ABI " << SAFERPATH_ABI_MAJOR << "."
+              << SAFERPATH_ABI_MINOR << ")\n";
+    return kExitOk;
+  }
+  const std::string sub = words.size() > 1 ? words[1] : "";
+  const auto rest = [&](std::size_t from) { return std::vector<std::string>(words.begin() + static_cast<long>(std::min(from, words.size())), words.end()); };
+  if (command == "plugins" && sub == "list") return plugins_list(parse_arguments(rest(2), {}, {}));
+  if (command == "plugins" && sub == "describe") return plugins_describe(parse_arguments(rest(2), {"--interface"}, {}));
+  if (command == "config" && sub == "dump") return config_dump(parse_arguments(rest(2), {"--set"}, {}));
+  if (command == "config" && sub == "reference") return config_reference(parse_arguments(rest(2), {}, {}));
+  if (command == "validate") return validate(parse_arguments(rest(1), {"--set"}, {}));
+  if (command == "dry-run")
+    return dry_run(parse_arguments(rest(1), {"--set", "--frames", "--frame-rate", "--control-rate"}, {}));
+  throw UsageError("unknown command '" + command + (sub.empty() ? "" : " " + sub) + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace saferpath::cli;
+  try {
+    return run(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const UsageError& e) {
+    std::cerr << "saferpath: " << e.what() << "\n(see saferpath --help)\n";
+    return kExitUsage;
+  } catch (const saferpath::ConfigError& e) {
+    std::cerr << e.what() << "\n"
+              << e.diagnostics().size() << " configuration error" << (e.diagnostics().size() == 1 ? "" : "s") << "\n";
+    return kExitInvalidConfig;
+  } catch (const saferpath::PluginError& e) {
+    std::cerr << "saferpath: plugin error: " << e.what() << "\n";
+    return kExitPluginError;
+  } catch (const saferpath::PluginLoadError& e) {
+    std::cerr << "saferpath: plugin error: " << e.what() << "\n";
+    return kExitPluginError;
+  } catch (const std::exception& e) {
+    std::cerr << "saferpath: error: " << e.what() << "\n";
+    return kExitRuntimeError;
+  }
+}

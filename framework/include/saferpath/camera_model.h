@@ -1,0 +1,81 @@
+#pragma once
+// Pinhole camera with OpenCV's 5-coefficient distortion, mounted on the robot.
+
+#include <array>
+#include <optional>
+
+#include "saferpath/geometry.h"
+
+namespace saferpath {
+
+// A pixel position: u right, v down, pixel centres at integer coordinates.
+struct Pixel {
+  double u = 0.0;
+  double v = 0.0;
+};
+
+// Intrinsics, distortion and mounting of the robot's camera.
+//
+// Mounting: the optical centre sits at (x_offset, y_offset, mount_height) in the robot frame
+// (x forward, y left, z up). With pitch = 0 the optical axis points along robot x; positive
+// pitch tilts it down toward the floor. Camera axes follow OpenCV: X right, Y down, Z along
+// the optical axis. Distortion is OpenCV's (k1, k2, p1, p2, k3) Brown–Conrady model, applied
+// exactly as cv::projectPoints does.
+//
+// Thread-safety: immutable after construction; all methods are const and thread-safe.
+class CameraModel {
+ public:
+  struct Intrinsics {
+    double fx = 1.0, fy = 1.0;  // focal lengths, pixels
+    double cx = 0.0, cy = 0.0;  // principal point, pixels
+    std::array<double, 5> distortion{};  // k1, k2, p1, p2, k3
+    int width = 1, height = 1;           // image size, pixels
+  };
+  struct Mount {
+    double height = 0.0;    // metres above the ground plane, > 0
+    double x_offset = 0.0;  // metres forward of the robot origin
+    double y_offset = 0.0;  // metres left of the robot origin
+    double pitch = 0.0;     // radians, positive = looking down
+  };
+
+  CameraModel() = default;
+  // Throws std::invalid_argument when a value is unusable (non-positive focal length or size,
+  // non-positive mount height, |pitch| >= pi/2, non-finite numbers).
+  CameraModel(const Intrinsics& intrinsics, const Mount& mount);
+
+  const Intrinsics& intrinsics() const { return intrinsics_; }
+  const Mount& mount() const { return mount_; }
+  int width() const { return intrinsics_.width; }
+  int height() const { return intrinsics_.height; }
+
+  // A point in robot-frame coordinates (metres, z up) expressed in the camera optical frame.
+  std::array<double, 3> robot_to_camera(double x, double y, double z) const;
+
+  // Projects a robot-frame 3-D point to a pixel. nullopt when the point is not in front of the
+  // camera (depth along the optical axis <= 1e-6 m). The pixel may lie outside the image.
+  std::optional<Pixel> project(double x, double y, double z) const;
+
+  // Projects a ground point (z = 0) given in the robot frame. See project().
+  std::optional<Pixel> project_ground(Point2 ground) const { return project(ground.x, ground.y, 0.0); }
+
+  // The ground-plane point (robot frame) seen at `pixel`. nullopt when the pixel's ray does not
+  // hit the ground in front of the camera (at or above the horizon). Undistorts with OpenCV.
+  std::optional<Point2> backproject(Pixel pixel) const;
+
+  // True when the ground point projects strictly in front of the camera, inside the image
+  // ([-0.5, width-0.5) x [-0.5, height-0.5)), and within the field of view of the undistorted
+  // image, so that strong distortion cannot fold far-away points back into the frame.
+  bool is_visible(Point2 ground) const;
+
+  // The same camera for images resized to width x height (intrinsics scaled per axis).
+  CameraModel resized(int width, int height) const;
+
+ private:
+  Intrinsics intrinsics_;
+  Mount mount_;
+  // Rows are the camera X, Y, Z axes in robot coordinates.
+  std::array<double, 9> rotation_{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  double max_normalized_radius2_ = 0.0;  // squared radius of the undistorted image corners
+};
+
+}  // namespace saferpath

@@ -1,0 +1,101 @@
+#pragma once
+// The pipeline: one plugin per stage, frame-rate planning and control-rate tracking.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "saferpath/command.h"
+#include "saferpath/decision.h"
+#include "saferpath/depth_estimator.h"
+#include "saferpath/guidance_source.h"
+#include "saferpath/logger.h"
+#include "saferpath/observation.h"
+#include "saferpath/parameters.h"
+#include "saferpath/refiner.h"
+#include "saferpath/robot_description.h"
+#include "saferpath/safety_supervisor.h"
+#include "saferpath/stage_timings.h"
+#include "saferpath/tracker.h"
+#include "saferpath/traversability_mapper.h"
+
+namespace saferpath {
+
+class PluginRegistry;
+
+// Everything one frame produced (all trajectories in the robot frame at capture, except
+// `decision`, which the pipeline has converted to the odom frame).
+struct FrameReport {
+  std::uint64_t sequence = 0;
+  Guidance guidance;
+  std::shared_ptr<const ScoreField> field;  // null if the mapper failed
+  Refinement refinement;
+  Decision decision;        // odom frame for kTrack
+  bool stage_failed = false;  // a stage threw or returned non-finite values
+  std::string failure;        // which stage and why
+  std::array<double, kPipelineStageCount> seconds{};  // wall time per stage this frame
+};
+
+// What one control tick produced.
+struct ControlReport {
+  Command command;          // finite, within the robot's limits
+  Decision::Action action = Decision::Action::kStop;
+  TrackerOutput tracker;    // valid when action == kTrack
+  std::string reason;       // why the command is what it is
+  double seconds = 0.0;     // tracker wall time
+};
+
+// Composes guidance → mapper → refiner → supervisor per frame, and the tracker per control
+// tick. Keeps the latest decision in the odom frame so the tracker may run faster than the
+// camera. Any stage that throws or returns non-finite values yields a stop decision with a
+// logged reason; a decision older than `decision_timeout` is replaced by a stop.
+//
+// Thread-safety: one thread at a time (on_frame and on_control must not overlap).
+class Pipeline {
+ public:
+  // Builds every stage from a validated `pipeline:` section. Throws PluginError/ConfigError.
+  // `seed` is the run seed; each stage gets derive_seed(seed, "<key_path>").
+  Pipeline(const Parameters& pipeline_section, RobotDescription robot,
+           const PluginRegistry& registry, Logger logger, std::uint64_t seed);
+  ~Pipeline();
+
+  // Runs the frame-rate stages on `observation` and updates the latest decision.
+  const FrameReport& on_frame(const Observation& observation);
+
+  // Computes the command for `state` from the latest decision.
+  ControlReport on_control(const RobotState& state);
+
+  // The latest decision (kTrack trajectories in the odom frame); kStop before the first frame.
+  const Decision& decision() const { return decision_; }
+  const FrameReport& last_frame() const { return last_frame_; }
+  const StageTimings& timings() const { return timings_; }
+  const RobotDescription& robot() const { return *robot_; }
+
+  // Resets every stage and forgets the latest decision (start of an episode).
+  void reset();
+
+  // The plugin names, e.g. {"fixed", "none", "passthrough", "passthrough", "pd"}.
+  const std::array<std::string, kPipelineStageCount>& plugin_names() const { return names_; }
+
+ private:
+  void fail_frame(const std::string& stage, const std::string& why);
+  Command clamp(const Command& command) const;
+
+  std::unique_ptr<const RobotDescription> robot_;  // outlives the stages below
+  Logger logger_;
+  std::unique_ptr<GuidanceSource> guidance_;
+  std::unique_ptr<TraversabilityMapper> mapper_;
+  std::unique_ptr<Refiner> refiner_;
+  std::unique_ptr<SafetySupervisor> supervisor_;
+  std::unique_ptr<Tracker> tracker_;
+  std::array<std::string, kPipelineStageCount> names_;
+  double decision_timeout_ = 1.0;
+  bool stop_on_goal_ = true;
+  Decision decision_;
+  double decision_time_ = 0.0;
+  bool has_decision_ = false;
+  FrameReport last_frame_;
+  StageTimings timings_;
+};
+
+}  // namespace saferpath

@@ -1,0 +1,27 @@
+#pragma once
+// Result of a refiner: the trajectory to execute and how it was obtained.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "saferpath/trajectory.h"
+
+namespace saferpath {
+
+// What a refiner returns for one guidance trajectory.
+struct Refinement {
+  Trajectory trajectory;          // robot frame at capture (same frame as the guidance)
+  bool feasible = false;          // every safety constraint holds along `trajectory`
+  double cost = 0.0;              // objective value of `trajectory` (refiner-specific units)
+  std::vector<double> parameters; // decision variables of the result (e.g. w_x, w_y)
+  int iterations = 0;             // solver iterations run
+  std::int64_t evaluations = 0;   // objective evaluations (score look-ups for samplers)
+  std::string status;             // short machine-readable status ("converged", "infeasible")
+  std::string message;            // human-readable detail
+
+  // One line, e.g. "feasible cost=1.23 iterations=10 evaluations=3700 params=[0.91, 1.2]".
+  std::string brief_report() const;
+};
+
+}  // namespace saferpath

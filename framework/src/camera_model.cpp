@@ -1,0 +1,116 @@
+#include "saferpath/camera_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <opencv2/calib3d.hpp>
+
+namespace saferpath {
+namespace {
+
+constexpr double kMinDepth = 1e-6;
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("camera model: " + what);
+}
+
+}  // namespace
+
+CameraModel::CameraModel(const Intrinsics& intrinsics, const Mount& mount)
+    : intrinsics_(intrinsics), mount_(mount) {
+  const Intrinsics& k = intrinsics_;
+  require(std::isfinite(k.fx) && k.fx > 0 && std::isfinite(k.fy) && k.fy > 0,
+          "focal lengths must be finite and > 0");
+  require(std::isfinite(k.cx) && std::isfinite(k.cy), "principal point must be finite");
+  require(k.width > 0 && k.height > 0, "image size must be > 0");
+  for (double d : k.distortion) require(std::isfinite(d), "distortion must be finite");
+  require(std::isfinite(mount.height) && mount.height > 0, "mount height must be > 0");
+  require(std::isfinite(mount.x_offset) && std::isfinite(mount.y_offset), "offsets must be finite");
+  require(std::isfinite(mount.pitch) && std::abs(mount.pitch) < M_PI / 2, "|pitch| must be < pi/2");
+
+  const double c = std::cos(mount.pitch), s = std::sin(mount.pitch);
+  // Camera axes in robot coordinates: X right = -y, Y down, Z optical axis tilted down by pitch.
+  rotation_ = {0.0, -1.0, 0.0,   //
+               -s, 0.0, -c,      //
+               c, 0.0, -s};
+
+  // Field of view of the undistorted image: the largest normalised radius of the corners.
+  const double w = k.width, h = k.height;
+  std::vector<cv::Point2d> corners{{-0.5, -0.5}, {w - 0.5, -0.5}, {-0.5, h - 0.5},
+                                   {w - 0.5, h - 0.5}, {k.cx, -0.5}, {k.cx, h - 0.5},
+                                   {-0.5, k.cy}, {w - 0.5, k.cy}};
+  std::vector<cv::Point2d> normalised;
+  const cv::Matx33d camera_matrix(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  const std::vector<double> dist(k.distortion.begin(), k.distortion.end());
+  cv::undistortPoints(corners, normalised, camera_matrix, dist);
+  for (const cv::Point2d& p : normalised)
+    max_normalized_radius2_ = std::max(max_normalized_radius2_, p.x * p.x + p.y * p.y);
+  max_normalized_radius2_ *= 1.1025;  // 5 % margin in radius
+}
+
+std::array<double, 3> CameraModel::robot_to_camera(double x, double y, double z) const {
+  const double dx = x - mount_.x_offset, dy = y - mount_.y_offset, dz = z - mount_.height;
+  const auto& r = rotation_;
+  return {r[0] * dx + r[1] * dy + r[2] * dz, r[3] * dx + r[4] * dy + r[5] * dz,
+          r[6] * dx + r[7] * dy + r[8] * dz};
+}
+
+std::optional<Pixel> CameraModel::project(double x, double y, double z) const {
+  const auto [X, Y, Z] = robot_to_camera(x, y, z);
+  if (!(Z > kMinDepth)) return std::nullopt;
+  const double xn = X / Z, yn = Y / Z;
+  const auto& d = intrinsics_.distortion;  // k1 k2 p1 p2 k3
+  const double r2 = xn * xn + yn * yn;
+  const double radial = 1.0 + r2 * (d[0] + r2 * (d[1] + r2 * d[4]));
+  const double xd = xn * radial + 2.0 * d[2] * xn * yn + d[3] * (r2 + 2.0 * xn * xn);
+  const double yd = yn * radial + d[2] * (r2 + 2.0 * yn * yn) + 2.0 * d[3] * xn * yn;
+  return Pixel{intrinsics_.fx * xd + intrinsics_.cx, intrinsics_.fy * yd + intrinsics_.cy};
+}
+
+std::optional<Point2> CameraModel::backproject(Pixel pixel) const {
+  const Intrinsics& k = intrinsics_;
+  const cv::Matx33d camera_matrix(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  const std::vector<double> dist(k.distortion.begin(), k.distortion.end());
+  std::vector<cv::Point2d> in{{pixel.u, pixel.v}}, out;
+  // Enough iterations for the strong distortion of wide lenses to converge to ~1e-12.
+  cv::undistortPoints(in, out, camera_matrix, dist, cv::noArray(), cv::noArray(),
+                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-14));
+  const double xn = out[0].x, yn = out[0].y;
+  // Ray direction in robot coordinates: xn * X_axis + yn * Y_axis + Z_axis.
+  const auto& r = rotation_;
+  const double dx = xn * r[0] + yn * r[3] + r[6];
+  const double dy = xn * r[1] + yn * r[4] + r[7];
+  const double dz = xn * r[2] + yn * r[5] + r[8];
+  if (!(dz < -1e-12)) return std::nullopt;  // parallel to or rising above the ground
+  const double t = mount_.height / -dz;
+  return Point2{mount_.x_offset + t * dx, mount_.y_offset + t * dy};
+}
+
+bool CameraModel::is_visible(Point2 ground) const {
+  const auto [X, Y, Z] = robot_to_camera(ground.x, ground.y, 0.0);
+  if (!(Z > kMinDepth)) return false;
+  const double xn = X / Z, yn = Y / Z;
+  if (xn * xn + yn * yn > max_normalized_radius2_) return false;
+  const std::optional<Pixel> p = project_ground(ground);
+  return p && p->u >= -0.5 && p->u < intrinsics_.width - 0.5 && p->v >= -0.5 &&
+         p->v < intrinsics_.height - 0.5;
+}
+
+CameraModel CameraModel::resized(int width, int height) const {
+  Intrinsics k = intrinsics_;
+  const double sx = static_cast<double>(width) / k.width;
+  const double sy = static_cast<double>(height) / k.height;
+  k.fx *= sx;
+  k.fy *= sy;
+  // Pixel centres at integers: the image edge is at -0.5, so scale about it.
+  k.cx = (k.cx + 0.5) * sx - 0.5;
+  k.cy = (k.cy + 0.5) * sy - 0.5;
+  k.width = width;
+  k.height = height;
+  return CameraModel(k, mount_);
+}
+
+}  // namespace saferpath

@@ -1,0 +1,236 @@
+#include "saferpath/pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "saferpath/plugin_registry.h"
+#include "saferpath/random.h"
+
+namespace saferpath {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+template <class T>
+std::unique_ptr<T> make_stage(const Parameters& section, const char* key, const RobotDescription& robot,
+                              const PluginRegistry& registry, const Logger& logger, std::uint64_t seed,
+                              std::string& name) {
+  const PluginBlock& block = section.get_plugin(key);
+  name = block.plugin;
+  PluginContext context;
+  context.robot = &robot;
+  context.instance = std::string("pipeline.") + key;
+  context.logger = logger.child(std::string(key) + "/" + block.plugin);
+  context.seed = derive_seed(seed, context.instance);
+  context.registry = &registry;
+  std::unique_ptr<Stage> stage = registry.create(block, context);
+  T* typed = dynamic_cast<T*>(stage.get());
+  if (typed == nullptr)
+    throw PluginError("plugin '" + block.plugin + "' does not implement the " + to_string(T::kKind) + " interface");
+  stage.release();
+  return std::unique_ptr<T>(typed);
+}
+
+}  // namespace
+
+Pipeline::Pipeline(const Parameters& section, RobotDescription robot, const PluginRegistry& registry, Logger logger,
+                   std::uint64_t seed)
+    : robot_(std::make_unique<const RobotDescription>(std::move(robot))), logger_(logger.child("pipeline")) {
+  guidance_ = make_stage<GuidanceSource>(section, "guidance", *robot_, registry, logger, seed, names_[0]);
+  mapper_ = make_stage<TraversabilityMapper>(section, "mapper", *robot_, registry, logger, seed, names_[1]);
+  refiner_ = make_stage<Refiner>(section, "refiner", *robot_, registry, logger, seed, names_[2]);
+  supervisor_ = make_stage<SafetySupervisor>(section, "supervisor", *robot_, registry, logger, seed, names_[3]);
+  tracker_ = make_stage<Tracker>(section, "tracker", *robot_, registry, logger, seed, names_[4]);
+  decision_timeout_ = section.get_double("decision_timeout");
+  stop_on_goal_ = section.get_bool("stop_on_goal");
+  decision_ = Decision::stop("no frame processed yet");
+}
+
+Pipeline::~Pipeline() = default;
+
+void Pipeline::reset() {
+  guidance_->reset();
+  mapper_->reset();
+  refiner_->reset();
+  supervisor_->reset();
+  tracker_->reset();
+  decision_ = Decision::stop("no frame processed yet");
+  has_decision_ = false;
+  last_frame_ = FrameReport{};
+  timings_.clear();
+}
+
+void Pipeline::fail_frame(const std::string& stage, const std::string& why) {
+  last_frame_.stage_failed = true;
+  last_frame_.failure = stage + ": " + why;
+  last_frame_.decision = Decision::stop(stage + " failed: " + why);
+  last_frame_.decision.emergency = true;
+  logger_.warn("frame ", last_frame_.sequence, ": ", stage, " failed (", why, "); stopping");
+}
+
+const FrameReport& Pipeline::on_frame(const Observation& observation) {
+  last_frame_ = FrameReport{};
+  FrameReport& r = last_frame_;
+  r.sequence = observation.sequence;
+  const Pose2 capture = observation.state.pose;
+  const auto finish = [&]() -> const FrameReport& {
+    if (r.decision.action == Decision::Action::kTrack) r.decision.trajectory = r.decision.trajectory.to_odom();
+    decision_ = r.decision;
+    decision_time_ = observation.time;
+    has_decision_ = true;
+    return r;
+  };
+  // Runs one stage, timing it; returns false (after fail_frame) if it threw.
+  const auto run = [&](PipelineStage stage, auto&& body) {
+    const auto start = Clock::now();
+    bool ok = true;
+    try {
+      body();
+    } catch (const std::exception& e) {
+      fail_frame(to_string(stage), std::string("threw: ") + e.what());
+      ok = false;
+    } catch (...) {
+      fail_frame(to_string(stage), "threw an unknown exception");
+      ok = false;
+    }
+    const double s = seconds_since(start);
+    r.seconds[static_cast<std::size_t>(stage)] = s;
+    timings_.record(stage, s);
+    return ok;
+  };
+
+  if (!observation.state.is_finite()) {
+    fail_frame("observation", "non-finite robot state");
+    return finish();
+  }
+
+  // 1. Guidance.
+  if (!run(PipelineStage::kGuidance, [&] { r.guidance = guidance_->propose(observation); })) return finish();
+  r.guidance.source = names_[0];
+  Trajectory& guide = r.guidance.trajectory;
+  if (r.guidance.status == Guidance::Status::kFailed) {
+    fail_frame("guidance", r.guidance.message.empty() ? "reported failure" : r.guidance.message);
+    return finish();
+  }
+  if (r.guidance.status == Guidance::Status::kNoGuidance) {
+    r.decision = Decision::stop("no guidance" + (r.guidance.message.empty() ? "" : ": " + r.guidance.message));
+    return finish();
+  }
+  if (stop_on_goal_ && r.guidance.goal_reached) {
+    r.decision = Decision::stop("goal reached");
+    return finish();
+  }
+  if (guide.frame != Frame::kRobot) {
+    fail_frame("guidance", "trajectory must be in the robot frame at capture");
+    return finish();
+  }
+  guide.capture_pose = capture;
+  if (guide.empty() || !guide.is_finite()) {
+    fail_frame("guidance", guide.empty() ? "empty trajectory" : "non-finite trajectory");
+    return finish();
+  }
+
+  // 2. Score field.
+  if (!run(PipelineStage::kMapper, [&] { r.field = mapper_->map(observation); })) return finish();
+  if (!r.field) {
+    fail_frame("mapper", "returned no score field");
+    return finish();
+  }
+
+  // 3. Refinement.
+  if (!run(PipelineStage::kRefiner, [&] { r.refinement = refiner_->refine({guide, *r.field, observation.state}); }))
+    return finish();
+  Trajectory& refined = r.refinement.trajectory;
+  refined.frame = Frame::kRobot;
+  refined.capture_pose = capture;
+  if (refined.empty() || !refined.is_finite() || std::isnan(r.refinement.cost)) {
+    fail_frame("refiner", refined.empty() ? "empty trajectory" : "non-finite trajectory or cost");
+    return finish();
+  }
+
+  // 4. Supervision.
+  if (!run(PipelineStage::kSupervisor, [&] {
+        r.decision = supervisor_->decide({r.refinement, r.guidance, *r.field, observation.state});
+      }))
+    return finish();
+  Decision& d = r.decision;
+  if (d.action == Decision::Action::kTrack) {
+    if (d.trajectory.frame == Frame::kRobot) d.trajectory.capture_pose = capture;
+    if (d.trajectory.empty() || !d.trajectory.is_finite()) {
+      fail_frame("supervisor", "track decision with an empty or non-finite trajectory");
+      return finish();
+    }
+  } else if (d.action == Decision::Action::kRotate && !std::isfinite(d.omega)) {
+    fail_frame("supervisor", "rotate decision with a non-finite rate");
+    return finish();
+  }
+  return finish();
+}
+
+Command Pipeline::clamp(const Command& c) const {
+  return {std::clamp(c.v, robot_->min_linear_velocity, robot_->max_linear_velocity),
+          std::clamp(c.omega, -robot_->max_angular_velocity, robot_->max_angular_velocity)};
+}
+
+ControlReport Pipeline::on_control(const RobotState& state) {
+  ControlReport c;
+  c.command = Command::stop();
+  c.action = Decision::Action::kStop;
+  if (!state.is_finite()) {
+    c.reason = "non-finite robot state";
+    logger_.warn("control: ", c.reason, "; stopping");
+    return c;
+  }
+  if (!has_decision_) {
+    c.reason = decision_.reason;
+    return c;
+  }
+  const double age = state.time - decision_time_;
+  if (age > decision_timeout_) {
+    std::ostringstream why;
+    why << "latest decision is " << age << " s old (decision_timeout " << decision_timeout_ << " s)";
+    c.reason = why.str();
+    return c;
+  }
+  c.reason = decision_.reason;
+  switch (decision_.action) {
+    case Decision::Action::kStop:
+      return c;
+    case Decision::Action::kRotate:
+      c.action = Decision::Action::kRotate;
+      c.command = clamp({0.0, decision_.omega});
+      return c;
+    case Decision::Action::kTrack:
+      break;
+  }
+  const auto start = Clock::now();
+  try {
+    c.tracker = tracker_->track(decision_.trajectory, state);
+  } catch (const std::exception& e) {
+    c.tracker = TrackerOutput{Command::stop(), {}, false, std::string("threw: ") + e.what()};
+  } catch (...) {
+    c.tracker = TrackerOutput{Command::stop(), {}, false, "threw an unknown exception"};
+  }
+  c.seconds = seconds_since(start);
+  timings_.record(PipelineStage::kTracker, c.seconds);
+  if (!c.tracker.command.is_finite()) {
+    c.tracker.ok = false;
+    c.tracker.status = "non-finite command";
+    c.tracker.command = Command::stop();
+  }
+  if (!c.tracker.ok) {
+    c.reason = "tracker failed: " + c.tracker.status;
+    logger_.warn("control: ", c.reason);
+  }
+  c.action = c.tracker.ok ? Decision::Action::kTrack : Decision::Action::kStop;
+  c.command = clamp(c.tracker.command);
+  return c;
+}
+
+}  // namespace saferpath

@@ -1,0 +1,38 @@
+#include "saferpath/pipeline_document.h"
+
+#include <filesystem>
+
+#include "saferpath/config_schemas.h"
+#include "saferpath/config_validation.h"
+
+namespace saferpath {
+namespace fs = std::filesystem;
+
+std::vector<std::string> plugin_paths_of(const ConfigNode& tree) {
+  std::vector<std::string> out;
+  const ConfigNode* paths = tree.find("plugin_paths");
+  if (paths == nullptr || !paths->is_sequence()) return out;
+  for (const ConfigNode& item : paths->items()) {
+    if (!item.is_scalar() || item.text().empty()) continue;
+    fs::path p(item.text());
+    if (p.is_relative() && item.location().line > 0) p = fs::path(item.location().file).parent_path() / p;
+    out.push_back(fs::absolute(p).lexically_normal().string());
+  }
+  return out;
+}
+
+PipelineDocument load_pipeline_document(const std::string& path, const std::vector<std::string>& overrides,
+                                        PluginRegistry& registry) {
+  PipelineDocument doc;
+  doc.path = path;
+  doc.tree = ConfigLoader().load_file(path);
+  ConfigLoader::apply_overrides(doc.tree, overrides);
+  registry.load_directories(PluginRegistry::search_path(plugin_paths_of(doc.tree)));
+  doc.parameters = ParameterValidator(&registry).validate_or_throw(doc.tree, pipeline_document_schema());
+  doc.robot = RobotDescription::from_parameters(doc.parameters.get_section("robot"));
+  doc.seed = static_cast<std::uint64_t>(doc.parameters.get_int("seed"));
+  doc.log_level = parse_log_level(doc.parameters.get_enum("log_level"));
+  return doc;
+}
+
+}  // namespace saferpath
