@@ -1,1 +1,51 @@
-# placeholder, filled below
+include(GoogleTest)
+
+set(SAFERPATH_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
+
+# saferpath_add_test(<name> SOURCES ... [LABELS ...] [LINK ...])
+# Label `core` marks the suites that scripts/test also runs under ASan + UBSan.
+function(saferpath_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS;LINK" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE saferpath::core GTest::gtest GTest::gtest_main saferpath_warnings ${ARG_LINK})
+  target_compile_definitions(${name} PRIVATE
+    SAFERPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SAFERPATH_BUILD_PLUGIN_DIR="${SAFERPATH_BUILD_PLUGIN_DIR}"
+    SAFERPATH_FIXTURE_DIR="${SAFERPATH_FIXTURE_DIR}"
+    SAFERPATH_CLI="$<TARGET_FILE:saferpath>")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60
+                       ENVIRONMENT "SAFERPATH_PLUGIN_PATH=")
+endfunction()
+
+add_subdirectory(plugins/fixtures)
+
+saferpath_add_test(core_tests LABELS core
+  SOURCES core/geometry_test.cpp core/camera_model_test.cpp core/unicycle_test.cpp
+          core/logger_test.cpp core/stage_timings_test.cpp core/random_test.cpp
+  LINK opencv_calib3d)
+saferpath_add_test(config_tests LABELS core
+  SOURCES config/config_loader_test.cpp config/validation_test.cpp config/robot_config_test.cpp
+          config/test_registry.cpp)
+saferpath_add_test(plugin_tests LABELS core
+  SOURCES plugins/plugin_loading_test.cpp plugins/minimal_plugins_test.cpp)
+add_dependencies(plugin_tests saferpath_fixture_plugins)
+saferpath_add_test(pipeline_tests LABELS core
+  SOURCES pipeline/pipeline_test.cpp)
+saferpath_add_test(cli_tests LABELS core
+  SOURCES cli/cli_test.cpp)
+add_dependencies(cli_tests saferpath)
+
+# The generated configuration reference must match docs/configuration.md.
+add_test(NAME docs.configuration_reference_is_current
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:saferpath> -DDOC=${PROJECT_SOURCE_DIR}/docs/configuration.md
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_configuration_reference.cmake)
+set_tests_properties(docs.configuration_reference_is_current PROPERTIES LABELS docs ENVIRONMENT "SAFERPATH_PLUGIN_PATH=")
+
+# Out-of-tree plugin project built against the installed SDK (not in sanitizer builds).
+if(NOT SAFERPATH_SANITIZE)
+  add_test(NAME install.out_of_tree_plugin
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/out_of_tree_plugin_test.sh
+            ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_consumer)
+  set_tests_properties(install.out_of_tree_plugin PROPERTIES LABELS install TIMEOUT 600 RUN_SERIAL ON)
+endif()

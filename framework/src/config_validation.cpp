@@ -87,11 +87,11 @@ std::string bound_violation(const ParameterSpec& spec, double v) {
   if (!std::isfinite(v)) return "must be a finite number";
   if (spec.lower()) {
     if (spec.lower_exclusive() ? !(v > *spec.lower()) : !(v >= *spec.lower()))
-      return "out of range: must be in " + spec.constraint_text();
+      return "out of range: must be in " + spec.bounds_text();
   }
   if (spec.upper()) {
     if (spec.upper_exclusive() ? !(v < *spec.upper()) : !(v <= *spec.upper()))
-      return "out of range: must be in " + spec.constraint_text();
+      return "out of range: must be in " + spec.bounds_text();
   }
   return "";
 }
@@ -133,7 +133,14 @@ std::string nearest_name(const std::string& word, const std::vector<std::string>
     }
   }
   const std::size_t limit = std::max<std::size_t>(2, std::min(word.size(), best.size()) / 3);
-  return best_distance <= limit ? best : "";
+  if (best_distance <= limit) return best;
+  // An abbreviation ("passthru" for "passthrough") shares a long prefix.
+  for (const std::string& c : candidates) {
+    std::size_t common = 0;
+    while (common < word.size() && common < c.size() && word[common] == c[common]) ++common;
+    if (common >= 4 && common * 3 >= word.size() * 2) return c;
+  }
+  return "";
 }
 
 Parameters ParameterValidator::validate(const ConfigNode& node, const ParameterSchema& schema,
@@ -244,7 +251,7 @@ Parameters ParameterValidator::validate(const ConfigNode& node, const ParameterS
         if (!v.is_sequence()) { fail(type_expectation(spec)); continue; }
         const std::size_t n = v.items().size();
         if (n < spec.min_length() || n > spec.max_length()) {
-          fail("wrong length " + std::to_string(n) + ": must have " + spec.constraint_text());
+          fail("wrong length " + std::to_string(n) + ": must have " + spec.length_text());
           continue;
         }
         bool ok = true;

@@ -31,6 +31,10 @@ std::string format_double(double value) {
   if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
   if (std::isnan(value)) return ".nan";
   char buffer[32];
+  if (value == std::trunc(value) && std::abs(value) < 1e15) {
+    std::snprintf(buffer, sizeof buffer, "%.1f", value);
+    return buffer;
+  }
   for (int precision = 1; precision <= 17; ++precision) {
     std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
     if (std::strtod(buffer, nullptr) == value) break;
@@ -115,30 +119,33 @@ std::string quote_if_needed(const std::string& s) {
 
 }  // namespace
 
+std::string ParameterSpec::bounds_text() const {
+  if (!lower_ && !upper_) return "";
+  std::string out = lower_ ? (lower_exclusive_ ? "(" : "[") + number_text(*lower_) : std::string("(-inf");
+  out += ", ";
+  out += upper_ ? number_text(*upper_) + (upper_exclusive_ ? ")" : "]") : std::string("inf)");
+  return out;
+}
+
+std::string ParameterSpec::length_text() const {
+  const bool is_list = type_ == ParamType::kDoubles || type_ == ParamType::kStrings || type_ == ParamType::kPoints;
+  constexpr std::size_t kAny = std::numeric_limits<std::size_t>::max();
+  if (!is_list || (min_length_ == 0 && max_length_ == kAny)) return "";
+  if (min_length_ == max_length_) return std::to_string(min_length_) + (min_length_ == 1 ? " item" : " items");
+  if (max_length_ == kAny) return ">= " + std::to_string(min_length_) + " items";
+  return std::to_string(min_length_) + ".." + std::to_string(max_length_) + " items";
+}
+
 std::string ParameterSpec::constraint_text() const {
-  std::string out;
+  if (type_ == ParamType::kPlugin) return std::string("a ") + to_string(plugin_interface_) + " plugin";
   if (!choices_.empty()) {
-    out = "one of: ";
+    std::string out = "one of: ";
     for (std::size_t i = 0; i < choices_.size(); ++i) out += (i ? ", " : "") + choices_[i];
     return out;
   }
-  if (lower_ || upper_) {
-    out += lower_ ? (lower_exclusive_ ? "(" : "[") + number_text(*lower_) : std::string("(-inf");
-    out += ", ";
-    out += upper_ ? number_text(*upper_) + (upper_exclusive_ ? ")" : "]") : std::string("inf)");
-  }
-  const bool is_list = type_ == ParamType::kDoubles || type_ == ParamType::kStrings || type_ == ParamType::kPoints;
-  if (is_list && (min_length_ > 0 || max_length_ != std::numeric_limits<std::size_t>::max())) {
-    if (!out.empty()) out += "; ";
-    if (min_length_ == max_length_)
-      out += std::to_string(min_length_) + " items";
-    else if (max_length_ == std::numeric_limits<std::size_t>::max())
-      out += ">= " + std::to_string(min_length_) + " items";
-    else
-      out += std::to_string(min_length_) + ".." + std::to_string(max_length_) + " items";
-  }
-  if (type_ == ParamType::kPlugin) out = std::string("a ") + to_string(plugin_interface_) + " plugin";
-  return out;
+  const std::string bounds = bounds_text(), length = length_text();
+  if (!bounds.empty() && !length.empty()) return bounds + "; " + length;
+  return bounds.empty() ? length : bounds;
 }
 
 std::string ParameterSpec::default_text() const {

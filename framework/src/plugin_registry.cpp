@@ -211,7 +211,10 @@ std::string PluginRegistry::builtin_plugin_dir() {
   Dl_info info{};
   if (dladdr(reinterpret_cast<void*>(&PluginRegistry::builtin_plugin_dir), &info) == 0 || info.dli_fname == nullptr)
     return "";
-  return (fs::path(info.dli_fname).parent_path() / "saferpath" / "plugins").string();
+  std::error_code ec;
+  const fs::path dir = fs::path(info.dli_fname).parent_path() / "saferpath" / "plugins";
+  const fs::path canonical = fs::weakly_canonical(dir, ec);
+  return (ec ? dir.lexically_normal() : canonical).string();
 }
 
 std::vector<std::string> PluginRegistry::search_path(const std::vector<std::string>& config_paths) {

@@ -80,6 +80,10 @@ class ParameterSpec {
 
   // "[0, inf)", "(0, 1]", "one of: a, b", "2..8 items" — empty when unconstrained.
   std::string constraint_text() const;
+  // The numeric bounds alone, "[0, inf)"; "" when unbounded.
+  std::string bounds_text() const;
+  // The list length rule alone, "3 items", ">= 1 items", "2..8 items"; "" when any length.
+  std::string length_text() const;
   // The default as YAML text ("" when none).
   std::string default_text() const;
 

@@ -1,0 +1,224 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "saferpath/config_schemas.h"
+#include "saferpath/config_validation.h"
+#include "saferpath/pipeline.h"
+#include "saferpath/pipeline_document.h"
+#include "saferpath/plugin_registry.h"
+#include "saferpath/unicycle.h"
+
+namespace saferpath {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A guidance source whose behaviour a test switches by parameter.
+class FaultyGuidance : public GuidanceSource {
+ public:
+  explicit FaultyGuidance(std::string mode) : mode_(std::move(mode)) {}
+  Guidance propose(const Observation&) override {
+    if (mode_ == "throw") throw std::runtime_error("model file vanished");
+    Guidance g;
+    g.trajectory = Trajectory::from_points({{0, 0}, {0.5, 0}, {1.0, 0}}, 0.5, Frame::kRobot);
+    if (mode_ == "nan") g.trajectory.poses[1].y = kNaN;
+    if (mode_ == "goal") g.goal_reached = true;
+    if (mode_ == "none") g.status = Guidance::Status::kNoGuidance;
+    return g;
+  }
+  std::string mode_;
+};
+
+class FaultyRefiner : public Refiner {
+ public:
+  explicit FaultyRefiner(std::string mode) : mode_(std::move(mode)) {}
+  Refinement refine(const RefinementRequest& q) override {
+    if (mode_ == "throw") throw std::runtime_error("solver exploded");
+    Refinement r;
+    r.trajectory = q.guidance;
+    r.feasible = true;
+    if (mode_ == "nan") r.trajectory.poses.back().x = kNaN;
+    if (mode_ == "nan_cost") r.cost = kNaN;
+    return r;
+  }
+  std::string mode_;
+};
+
+class FaultyTracker : public Tracker {
+ public:
+  explicit FaultyTracker(std::string mode) : mode_(std::move(mode)) {}
+  TrackerOutput track(const Trajectory&, const RobotState&) override {
+    if (mode_ == "throw") throw std::runtime_error("qp failed");
+    if (mode_ == "nan") return {Command{kNaN, 0.1}, {}, true, "ok"};
+    return {Command{5.0, -9.0}, {}, true, "ok"};  // beyond every limit: the pipeline clamps
+  }
+  std::string mode_;
+};
+
+template <class Base, class T>
+PluginInfo faulty(const std::string& name) {
+  ParameterSchema s;
+  s.add_enum("mode", "ok", {"ok", "throw", "nan", "nan_cost", "goal", "none"}, "Fault to inject");
+  return PluginInfo{Base::kKind, name, "fault injection", "", s,
+                    [](const Parameters& p, const PluginContext&) { return std::make_unique<T>(p.get_enum("mode")); }};
+}
+
+class PipelineTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    registry_.load_directories({SAFERPATH_BUILD_PLUGIN_DIR});
+    registry_.add(faulty<GuidanceSource, FaultyGuidance>("faulty"));
+    registry_.add(faulty<Refiner, FaultyRefiner>("faulty"));
+    registry_.add(faulty<Tracker, FaultyTracker>("faulty"));
+  }
+
+  std::unique_ptr<Pipeline> make(const std::vector<std::string>& overrides) {
+    const std::string file = std::string(SAFERPATH_SOURCE_DIR) + "/configs/pipelines/minimal.yaml";
+    ConfigNode tree = ConfigLoader().load_file(file);
+    ConfigLoader::apply_overrides(tree, overrides);
+    const Parameters p = ParameterValidator(&registry_).validate_or_throw(tree, pipeline_document_schema());
+    return std::make_unique<Pipeline>(p.get_section("pipeline"), RobotDescription::from_parameters(p.get_section("robot")),
+                                      registry_, Logger(LogLevel::kOff), 1);
+  }
+
+  static Observation frame(double t, const RobotState& s) {
+    Observation o;
+    o.time = t;
+    o.state = s;
+    o.state.time = t;
+    return o;
+  }
+
+  PluginRegistry registry_{Logger(LogLevel::kOff)};
+};
+
+TEST_F(PipelineTest, MinimalPipelineDrivesAlongTheRouteToTheGoal) {
+  auto p = make({});
+  RobotState s;
+  int frames = 0;
+  for (; frames < 80; ++frames) {
+    const FrameReport& f = p->on_frame(frame(s.time, s));
+    ASSERT_FALSE(f.stage_failed) << f.failure;
+    if (f.decision.reason == "goal reached") break;
+    ASSERT_EQ(f.decision.action, Decision::Action::kTrack);
+    EXPECT_EQ(f.decision.trajectory.frame, Frame::kOdom);
+    for (int t = 0; t < 5; ++t) {
+      const ControlReport c = p->on_control(s);
+      ASSERT_TRUE(c.command.is_finite());
+      EXPECT_LE(c.command.v, 0.2 + 1e-12);
+      s = step_unicycle(s, c.command, p->robot(), 0.1);
+    }
+  }
+  ASSERT_LT(frames, 80) << "goal not reached";
+  // The route ends at (2.0, 0.9) with goal_tolerance 0.2 m; it is 2.2 m long, so reaching
+  // the tolerance circle takes at least (2.2 - 0.2) / 0.2 m/s = 10 s = 20 frames.
+  EXPECT_LE(std::hypot(s.pose.x - 2.0, s.pose.y - 0.9), 0.2 + 1e-9);
+  EXPECT_GE(frames, 20);
+  EXPECT_EQ(p->on_control(s).command.v, 0.0);  // stopped at the goal
+  EXPECT_EQ(p->timings().count(PipelineStage::kRefiner), static_cast<std::size_t>(frames));
+  EXPECT_EQ(p->timings().count(PipelineStage::kTracker), static_cast<std::size_t>(5 * frames));
+}
+
+TEST_F(PipelineTest, DecisionIsKeptInOdomFrameAcrossControlTicks) {
+  auto p = make({"pipeline.guidance={plugin: fixed, waypoints: [[1, 0]]}"});
+  RobotState s;
+  s.pose = {2.0, 3.0, M_PI / 2};
+  const FrameReport& f = p->on_frame(frame(0.0, s));
+  ASSERT_EQ(f.decision.action, Decision::Action::kTrack);
+  // The robot-frame waypoint (1, 0) of a robot at (2, 3) facing +y is (2, 4) in odom.
+  EXPECT_NEAR(f.decision.trajectory.poses.back().x, 2.0, 1e-12);
+  EXPECT_NEAR(f.decision.trajectory.poses.back().y, 4.0, 1e-12);
+  EXPECT_NEAR(p->decision().trajectory.poses.back().y, 4.0, 1e-12);
+}
+
+struct FaultCase {
+  std::string override_text;
+  std::string expected_failure;
+};
+
+class StageFaults : public PipelineTest, public ::testing::WithParamInterface<FaultCase> {};
+
+TEST_P(StageFaults, ThrowingOrNonFiniteStageYieldsAStopWithAReason) {
+  auto p = make({GetParam().override_text});
+  RobotState s;
+  s.v = 0.2;
+  const FrameReport& f = p->on_frame(frame(0.0, s));
+  EXPECT_TRUE(f.stage_failed);
+  EXPECT_NE(f.failure.find(GetParam().expected_failure), std::string::npos) << f.failure;
+  EXPECT_EQ(f.decision.action, Decision::Action::kStop);
+  EXPECT_NE(f.decision.reason.find("failed"), std::string::npos);
+  const ControlReport c = p->on_control(s);
+  EXPECT_EQ(c.command.v, 0.0);
+  EXPECT_EQ(c.command.omega, 0.0);
+  EXPECT_EQ(c.action, Decision::Action::kStop);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Pipeline, StageFaults,
+    ::testing::Values(FaultCase{"pipeline.guidance={plugin: faulty, mode: throw}", "guidance: threw: model file vanished"},
+                      FaultCase{"pipeline.guidance={plugin: faulty, mode: nan}", "guidance: non-finite trajectory"},
+                      FaultCase{"pipeline.refiner={plugin: faulty, mode: throw}", "refiner: threw: solver exploded"},
+                      FaultCase{"pipeline.refiner={plugin: faulty, mode: nan}", "refiner: non-finite"},
+                      FaultCase{"pipeline.refiner={plugin: faulty, mode: nan_cost}", "refiner: non-finite"}),
+    [](const ::testing::TestParamInfo<FaultCase>& info) { return "case" + std::to_string(info.index); });
+
+TEST_F(PipelineTest, TrackerFailuresStopAndCommandsAreClamped) {
+  RobotState s;
+  {
+    auto p = make({"pipeline.tracker={plugin: faulty, mode: throw}"});
+    p->on_frame(frame(0.0, s));
+    const ControlReport c = p->on_control(s);
+    EXPECT_EQ(c.command.v, 0.0);
+    EXPECT_EQ(c.command.omega, 0.0);
+    EXPECT_NE(c.reason.find("tracker failed: threw: qp failed"), std::string::npos) << c.reason;
+  }
+  {
+    auto p = make({"pipeline.tracker={plugin: faulty, mode: nan}"});
+    p->on_frame(frame(0.0, s));
+    const ControlReport c = p->on_control(s);
+    EXPECT_TRUE(c.command.is_finite());
+    EXPECT_EQ(c.command.v, 0.0);
+    EXPECT_NE(c.reason.find("non-finite command"), std::string::npos);
+  }
+  {
+    auto p = make({"pipeline.tracker={plugin: faulty, mode: ok}"});
+    p->on_frame(frame(0.0, s));
+    const ControlReport c = p->on_control(s);
+    EXPECT_DOUBLE_EQ(c.command.v, p->robot().max_linear_velocity);
+    EXPECT_DOUBLE_EQ(c.command.omega, -p->robot().max_angular_velocity);
+  }
+}
+
+TEST_F(PipelineTest, StaleDecisionsGoalAndMissingGuidanceStop) {
+  RobotState s;
+  auto p = make({});
+  EXPECT_EQ(p->on_control(s).command.v, 0.0);  // nothing decided yet
+  p->on_frame(frame(0.0, s));
+  s.time = 0.5;
+  EXPECT_GT(p->on_control(s).command.v, 0.0);
+  s.time = 1.5;  // decision_timeout 1 s
+  const ControlReport stale = p->on_control(s);
+  EXPECT_EQ(stale.command.v, 0.0);
+  EXPECT_NE(stale.reason.find("old"), std::string::npos);
+
+  auto goal = make({"pipeline.guidance={plugin: faulty, mode: goal}"});
+  EXPECT_EQ(goal->on_frame(frame(0.0, RobotState{})).decision.reason, "goal reached");
+  auto none = make({"pipeline.guidance={plugin: faulty, mode: none}"});
+  const FrameReport& f = none->on_frame(frame(0.0, RobotState{}));
+  EXPECT_EQ(f.decision.action, Decision::Action::kStop);
+  EXPECT_FALSE(f.stage_failed);
+
+  RobotState broken;
+  broken.pose.x = kNaN;
+  EXPECT_TRUE(p->on_frame(frame(2.0, broken)).stage_failed);
+  EXPECT_EQ(p->on_control(broken).command.v, 0.0);
+}
+
+TEST_F(PipelineTest, ConstructionErrorsNameTheStage) {
+  EXPECT_THROW(make({"pipeline.refiner=fixed"}), ConfigError);  // 'fixed' is a guidance plugin
+}
+
+}  // namespace
+}  // namespace saferpath
