@@ -2,7 +2,6 @@
 # All of them are Debian packages installed by scripts/install-deps; their headers are
 # included as SYSTEM so that our warning flags apply to our code only.
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp 0.7 REQUIRED)
 # Never link ${OpenCV_LIBS}: it drags in hundreds of shared objects. Link modules by name.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
@@ -18,3 +17,20 @@ endif()
 if(SAFERPATH_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
+
+# Solvers used by the safety-layer plugins (MPC, NLopt and Ipopt refiners).
+find_package(NLopt 2.7 REQUIRED)  # Debian ships two configs; ${NLOPT_LIBRARIES} works with either
+add_library(saferpath_nlopt INTERFACE)
+target_include_directories(saferpath_nlopt SYSTEM INTERFACE ${NLOPT_INCLUDE_DIRS})
+target_link_libraries(saferpath_nlopt INTERFACE ${NLOPT_LIBRARIES})
+
+find_package(PkgConfig REQUIRED)
+# The pkg-config target adds -DHAVE_CSTDDEF, without which every Ipopt header fails.
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt>=3.11)
+add_library(saferpath_ipopt INTERFACE)
+target_link_libraries(saferpath_ipopt INTERFACE PkgConfig::IPOPT)
+get_target_property(_ipopt_includes PkgConfig::IPOPT INTERFACE_INCLUDE_DIRECTORIES)
+set_target_properties(PkgConfig::IPOPT PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "")
+target_include_directories(saferpath_ipopt SYSTEM INTERFACE ${_ipopt_includes})
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)

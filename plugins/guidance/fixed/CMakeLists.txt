@@ -1,0 +1,1 @@
+saferpath_add_plugin(saferpath_guidance_fixed SOURCES fixed_guidance.cpp)

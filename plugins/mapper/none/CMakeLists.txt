@@ -1,0 +1,1 @@
+saferpath_add_plugin(saferpath_mapper_none SOURCES uniform_mapper.cpp)

@@ -1,0 +1,1 @@
+saferpath_add_plugin(saferpath_refiner_passthrough SOURCES passthrough_refiner.cpp)

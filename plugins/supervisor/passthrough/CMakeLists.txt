@@ -1,0 +1,1 @@
+saferpath_add_plugin(saferpath_supervisor_passthrough SOURCES passthrough_supervisor.cpp)

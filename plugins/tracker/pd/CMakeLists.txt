@@ -1,0 +1,1 @@
+saferpath_add_plugin(saferpath_tracker_pd SOURCES pd_tracker.cpp)
