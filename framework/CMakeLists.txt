@@ -20,6 +20,7 @@ add_library(saferpath_core SHARED
   src/score_field.cpp
   src/stage_timings.cpp
   src/trajectory.cpp
+  src/tube.cpp
   src/unicycle.cpp
   src/value_types.cpp
 )

@@ -37,27 +37,22 @@ double Trajectory::length() const {
   return total;
 }
 
-void Trajectory::set_headings_from_geometry() {
+void set_headings_from_geometry(std::vector<Pose2>& poses) {
   const std::size_t n = poses.size();
   if (n < 2) return;
   double heading = poses[0].theta;
-  bool found = false;
+  bool moved = false;
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const double dx = poses[i + 1].x - poses[i].x, dy = poses[i + 1].y - poses[i].y;
-    if (std::hypot(dx, dy) > 1e-9) {
+    if (dx * dx + dy * dy > 1e-18) {
       heading = std::atan2(dy, dx);
-      if (!found) {
-        // Leading zero-length segments take the first real direction.
-        for (std::size_t j = 0; j < i; ++j) poses[j].theta = heading;
-        found = true;
-      }
+      if (!moved)
+        for (std::size_t j = 0; j < i; ++j) poses[j].theta = heading;  // leading zero-length segments
+      moved = true;
     }
     poses[i].theta = heading;
   }
-  poses[n - 1].theta = found ? heading : poses[n - 1].theta;
-  if (!found) {
-    for (Pose2& p : poses) p.theta = poses[0].theta;
-  }
+  poses[n - 1].theta = heading;
 }
 
 Trajectory Trajectory::from_points(const std::vector<Point2>& points, double dt, Frame frame,

@@ -16,6 +16,12 @@ enum class Frame {
 
 const char* to_string(Frame frame);
 
+// Replaces every heading by the direction of travel: theta_k = direction of segment k→k+1,
+// the last pose keeps the previous segment's. Zero-length segments inherit the heading before
+// them; leading ones take the first real direction; a trajectory that never moves keeps the
+// first pose's heading everywhere.
+void set_headings_from_geometry(std::vector<Pose2>& poses);
+
 // Poses p_0..p_{n-1}, p_k reached at time k*dt after the capture time.
 // A robot-frame trajectory is expressed in the robot frame at `capture_pose`, the odom pose
 // at which the data it came from was captured. An odom-frame trajectory keeps `capture_pose`
@@ -43,10 +49,8 @@ struct Trajectory {
   // Path length along the positions, metres.
   double length() const;
 
-  // Replaces every heading by the direction of travel: theta_k = atan2 of segment k→k+1, the
-  // last pose keeps the previous segment's heading. Zero-length segments inherit the heading
-  // before them (the first pose keeps its own if the whole trajectory is a point).
-  void set_headings_from_geometry();
+  // See the free function set_headings_from_geometry().
+  void set_headings_from_geometry() { saferpath::set_headings_from_geometry(poses); }
 
   // A trajectory of `points` (headings from geometry) in `frame`.
   static Trajectory from_points(const std::vector<Point2>& points, double dt, Frame frame,
