@@ -2,12 +2,22 @@
 # folder's CMakeLists.txt builds its library with saferpath_add_plugin() into the plugin folder
 # (build/lib/saferpath/plugins).
 set(SAFERPATH_PLUGIN_FOLDERS
+  depth/sim_depth
   guidance/fixed
   mapper/none
+  mapper/tsm
   refiner/passthrough
+  refiner/mp_sves
+  refiner/nlopt
+  refiner/ipopt
   supervisor/passthrough
+  supervisor/emergency_indicator
   tracker/pd
+  tracker/mpc
 )
+# Code shared by several refiner plugins (a static library, not a plugin).
+add_subdirectory(refiner/common)
+
 foreach(folder IN LISTS SAFERPATH_PLUGIN_FOLDERS)
   add_subdirectory(${folder})
 endforeach()

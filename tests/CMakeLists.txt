@@ -22,7 +22,7 @@ add_subdirectory(plugins/fixtures)
 
 saferpath_add_test(core_tests LABELS core
   SOURCES core/geometry_test.cpp core/camera_model_test.cpp core/unicycle_test.cpp
-          core/logger_test.cpp core/stage_timings_test.cpp core/random_test.cpp
+          core/logger_test.cpp core/stage_timings_test.cpp core/random_test.cpp core/tube_test.cpp
   LINK opencv_calib3d)
 saferpath_add_test(config_tests LABELS core
   SOURCES config/config_loader_test.cpp config/validation_test.cpp config/robot_config_test.cpp
@@ -30,6 +30,10 @@ saferpath_add_test(config_tests LABELS core
 saferpath_add_test(plugin_tests LABELS core
   SOURCES plugins/plugin_loading_test.cpp plugins/minimal_plugins_test.cpp)
 add_dependencies(plugin_tests saferpath_fixture_plugins)
+saferpath_add_test(mpc_tracker_tests LABELS core
+  SOURCES plugins/mpc_tracker_test.cpp ${PROJECT_SOURCE_DIR}/plugins/tracker/mpc/unicycle_shooting.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/tracker/mpc/reference_resampler.cpp)
+add_dependencies(mpc_tracker_tests saferpath_tracker_mpc)
 saferpath_add_test(pipeline_tests LABELS core
   SOURCES pipeline/pipeline_test.cpp)
 saferpath_add_test(cli_tests LABELS core
@@ -49,3 +53,25 @@ if(NOT SAFERPATH_SANITIZE)
             ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_consumer)
   set_tests_properties(install.out_of_tree_plugin PROPERTIES LABELS install TIMEOUT 600 RUN_SERIAL ON)
 endif()
+
+# Refiners: MP-SVES (plugin through the registry, and its optimiser compiled in directly).
+saferpath_add_test(mp_sves_tests LABELS core
+  SOURCES plugins/mp_sves_test.cpp ${PROJECT_SOURCE_DIR}/plugins/refiner/mp_sves/sves_optimizer.cpp
+  LINK Eigen3::Eigen)
+target_include_directories(mp_sves_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/refiner/mp_sves)
+add_dependencies(mp_sves_tests saferpath_refiner_mp_sves)
+
+# TSM mapper and sim_depth: plugins through the registry, TSM internals compiled in directly.
+saferpath_add_test(tsm_tests LABELS core
+  SOURCES plugins/tsm_test.cpp plugins/tsm_score_field_test.cpp plugins/sim_depth_test.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm/free_space_classifier.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm/free_space_refinement.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm/signed_score.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm/tsm_score_field.cpp
+  LINK opencv_imgproc)
+target_include_directories(tsm_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm)
+add_dependencies(tsm_tests saferpath_mapper_tsm saferpath_depth_sim_depth)
+
+# Supervisors: the emergency indicator.
+saferpath_add_test(emergency_indicator_tests LABELS core SOURCES plugins/emergency_indicator_test.cpp)
+add_dependencies(emergency_indicator_tests saferpath_supervisor_emergency_indicator)

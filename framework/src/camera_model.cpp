@@ -99,6 +99,42 @@ bool CameraModel::is_visible(Point2 ground) const {
          p->v < intrinsics_.height - 0.5;
 }
 
+GroundProjection CameraModel::project_ground_with_jacobian(Point2 ground) const {
+  GroundProjection out;
+  const auto [X, Y, Z] = robot_to_camera(ground.x, ground.y, 0.0);
+  if (!(Z > kMinDepth)) return out;  // also rejects NaN
+  out.in_front = true;
+  const auto& r = rotation_;
+  // d(X, Y, Z)/dx is the first column of the rotation, d/dy the second.
+  const double inv_z = 1.0 / Z;
+  const double xn = X * inv_z, yn = Y * inv_z;
+  const double dxn_dx = (r[0] - xn * r[6]) * inv_z, dxn_dy = (r[1] - xn * r[7]) * inv_z;
+  const double dyn_dx = (r[3] - yn * r[6]) * inv_z, dyn_dy = (r[4] - yn * r[7]) * inv_z;
+
+  const auto& d = intrinsics_.distortion;  // k1 k2 p1 p2 k3
+  const double k1 = d[0], k2 = d[1], p1 = d[2], p2 = d[3], k3 = d[4];
+  const double r2 = xn * xn + yn * yn;
+  out.in_field_of_view = r2 <= max_normalized_radius2_;
+  const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
+  const double dradial = k1 + r2 * (2.0 * k2 + 3.0 * r2 * k3);  // d radial / d r2
+  const double xd = xn * radial + 2.0 * p1 * xn * yn + p2 * (r2 + 2.0 * xn * xn);
+  const double yd = yn * radial + p1 * (r2 + 2.0 * yn * yn) + 2.0 * p2 * xn * yn;
+  // Distortion Jacobian d(xd, yd)/d(xn, yn); it is symmetric off the diagonal.
+  const double dxd_dxn = radial + 2.0 * xn * xn * dradial + 2.0 * p1 * yn + 6.0 * p2 * xn;
+  const double cross = 2.0 * xn * yn * dradial + 2.0 * p1 * xn + 2.0 * p2 * yn;
+  const double dyd_dyn = radial + 2.0 * yn * yn * dradial + 6.0 * p1 * yn + 2.0 * p2 * xn;
+
+  const Intrinsics& k = intrinsics_;
+  out.pixel = {k.fx * xd + k.cx, k.fy * yd + k.cy};
+  out.du_dx = k.fx * (dxd_dxn * dxn_dx + cross * dyn_dx);
+  out.du_dy = k.fx * (dxd_dxn * dxn_dy + cross * dyn_dy);
+  out.dv_dx = k.fy * (cross * dxn_dx + dyd_dyn * dyn_dx);
+  out.dv_dy = k.fy * (cross * dxn_dy + dyd_dyn * dyn_dy);
+  out.in_image = out.pixel.u >= -0.5 && out.pixel.u < k.width - 0.5 && out.pixel.v >= -0.5 &&
+                 out.pixel.v < k.height - 0.5;
+  return out;
+}
+
 CameraModel CameraModel::resized(int width, int height) const {
   Intrinsics k = intrinsics_;
   const double sx = static_cast<double>(width) / k.width;

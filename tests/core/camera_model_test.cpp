@@ -130,6 +130,40 @@ TEST(CameraModel, ResizedScalesIntrinsicsAboutThePixelEdge) {
   EXPECT_NEAR(b->v, (a->v + 0.5) * 2 - 0.5, 1e-9);
 }
 
+TEST(CameraModel, GroundJacobianMatchesFiniteDifferencesWithDistortionAndPitch) {
+  const CameraModel cam = go2_like_camera();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> fwd(0.6, 6.0), lat(-2.5, 2.5);
+  const double h = 1e-6;
+  for (int i = 0; i < 400; ++i) {
+    const Point2 g{fwd(rng), lat(rng)};
+    const GroundProjection p = cam.project_ground_with_jacobian(g);
+    ASSERT_TRUE(p.in_front);
+    const Pixel px = *cam.project_ground(g);
+    EXPECT_NEAR(p.pixel.u, px.u, 1e-12);
+    EXPECT_NEAR(p.pixel.v, px.v, 1e-12);
+    const Pixel xp = *cam.project_ground({g.x + h, g.y}), xm = *cam.project_ground({g.x - h, g.y});
+    const Pixel yp = *cam.project_ground({g.x, g.y + h}), ym = *cam.project_ground({g.x, g.y - h});
+    const double tol = 1e-5 * (1.0 + std::abs(p.du_dy) + std::abs(p.dv_dx));
+    EXPECT_NEAR(p.du_dx, (xp.u - xm.u) / (2 * h), tol) << i;
+    EXPECT_NEAR(p.dv_dx, (xp.v - xm.v) / (2 * h), tol) << i;
+    EXPECT_NEAR(p.du_dy, (yp.u - ym.u) / (2 * h), tol) << i;
+    EXPECT_NEAR(p.dv_dy, (yp.v - ym.v) / (2 * h), tol) << i;
+    EXPECT_EQ(p.in_front && p.in_field_of_view && p.in_image, cam.is_visible(g)) << i;
+  }
+  // Straight ahead on a camera without distortion or pitch: v = cy + fy h / x, so
+  // dv/dx = -fy h / x^2 and du/dy = -fx / x (robot left is image left).
+  CameraModel::Intrinsics k{51.3, 91.1, 48.3, 48.5, {}, 96, 96};
+  const CameraModel flat(k, CameraModel::Mount{0.5, 0.0, 0.0, 0.0});
+  const GroundProjection p = flat.project_ground_with_jacobian({2.0, 0.0});
+  EXPECT_NEAR(p.dv_dx, -91.1 * 0.5 / 4.0, 1e-12);
+  EXPECT_NEAR(p.du_dy, -51.3 / 2.0, 1e-12);
+  EXPECT_NEAR(p.du_dx, 0.0, 1e-12);
+  EXPECT_NEAR(p.dv_dy, 0.0, 1e-12);
+  EXPECT_FALSE(flat.project_ground_with_jacobian({-1.0, 0.0}).in_front);
+  EXPECT_FALSE(flat.project_ground_with_jacobian({std::nan(""), 0.0}).in_front);
+}
+
 TEST(CameraModel, RejectsUnusableValues) {
   CameraModel::Intrinsics k{51.3, 91.1, 48.3, 48.5, {}, 96, 96};
   EXPECT_THROW(CameraModel(k, CameraModel::Mount{0.0, 0, 0, 0}), std::invalid_argument);

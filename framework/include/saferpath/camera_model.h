@@ -14,6 +14,18 @@ struct Pixel {
   double v = 0.0;
 };
 
+// A ground point's pixel together with its derivatives and visibility facts, from one pass.
+struct GroundProjection {
+  Pixel pixel;                // valid only when in_front
+  double du_dx = 0.0, du_dy = 0.0;  // d u / d (x, y), pixels per metre (robot frame)
+  double dv_dx = 0.0, dv_dy = 0.0;  // d v / d (x, y), pixels per metre
+  bool in_front = false;          // depth along the optical axis > 1e-6 m (as project())
+  bool in_field_of_view = false;  // undistorted radius within the image's field of view
+  // True when the pixel lies inside [-0.5, width-0.5) x [-0.5, height-0.5); with in_front
+  // and in_field_of_view this is exactly CameraModel::is_visible().
+  bool in_image = false;
+};
+
 // Intrinsics, distortion and mounting of the robot's camera.
 //
 // Mounting: the optical centre sits at (x_offset, y_offset, mount_height) in the robot frame
@@ -57,6 +69,13 @@ class CameraModel {
 
   // Projects a ground point (z = 0) given in the robot frame. See project().
   std::optional<Pixel> project_ground(Point2 ground) const { return project(ground.x, ground.y, 0.0); }
+
+  // Projects a ground point (z = 0, robot frame) like project_ground() and, in the same pass,
+  // the exact Jacobian d(u, v)/d(x, y) through the mount (offsets, height, pitch) and the full
+  // 5-coefficient distortion, plus the visibility tests of is_visible(). When the point is not
+  // in front of the camera only `in_front` (false) is meaningful. Never throws; non-finite
+  // input gives in_front = false.
+  GroundProjection project_ground_with_jacobian(Point2 ground) const;
 
   // The ground-plane point (robot frame) seen at `pixel`. nullopt when the pixel's ray does not
   // hit the ground in front of the camera (at or above the horizon). Undistorts with OpenCV.

@@ -1,0 +1,1 @@
+saferpath_add_plugin(saferpath_depth_sim_depth SOURCES sim_depth.cpp LINK opencv_imgproc)

@@ -1,0 +1,48 @@
+#include "objective_parameters.h"
+
+namespace saferpath::refiner {
+
+void add_tube_parameters(ParameterSchema& s) {
+  s.add_double("tube_width", 0.0, "Tube width d across the trajectory; 0 = the robot's width").unit("m").at_least(0);
+  s.add_int("tube_lateral_points", 3, "Points across the tube width at each station (1 = centre only)").range(1, 15);
+  s.add_int("tube_interpolation", 3, "Extra stations between consecutive waypoints").range(0, 20);
+  s.add_int("tube_first_pose", 1, "First waypoint whose tube is checked (0 = the robot itself)").at_least(0);
+}
+
+TubeSpec tube_spec(const Parameters& p, const RobotDescription& robot) {
+  TubeSpec t;
+  t.width = p.get_double("tube_width") > 0 ? p.get_double("tube_width") : robot.width;
+  t.lateral_points = static_cast<int>(p.get_int("tube_lateral_points"));
+  t.interpolation = static_cast<int>(p.get_int("tube_interpolation"));
+  t.first_pose = static_cast<std::size_t>(p.get_int("tube_first_pose"));
+  return t;
+}
+
+void add_scaling_objective_parameters(ParameterSchema& s) {
+  s.add_double("threshold", -0.08, "Safety threshold delta: feasible when every tube point scores <= delta").range(-1.0, 1.0);
+  s.add_doubles("tracking_weights", {100.0, 100.0, 50.0}, "Q = diag(q_x, q_y, q_theta) of the tracking term")
+      .length(3, 3)
+      .at_least(0);
+  s.add_double("safety_weight", 50.0, "lambda_s: weight of the summed tube scores").at_least(0);
+  s.add_double("regularization_weight", 0.0, "lambda_r: weight of ||W - I||^2").at_least(0);
+  s.add_double("smoothness_weight", 0.0, "Weight of the summed squared segment lengths (official: 5)").at_least(0);
+  s.add_double("penalty_weight", 100.0, "Weight of the summed constraint violations max(0, S - delta)").at_least(0);
+  add_tube_parameters(s);
+}
+
+ScalingObjectiveSettings scaling_objective_settings(const Parameters& p, const RobotDescription& robot) {
+  ScalingObjectiveSettings s;
+  const std::vector<double>& q = p.get_doubles("tracking_weights");
+  s.q_x = q[0];
+  s.q_y = q[1];
+  s.q_theta = q[2];
+  s.safety_weight = p.get_double("safety_weight");
+  s.regularization_weight = p.get_double("regularization_weight");
+  s.smoothness_weight = p.get_double("smoothness_weight");
+  s.penalty_weight = p.get_double("penalty_weight");
+  s.threshold = p.get_double("threshold");
+  s.tube = tube_spec(p, robot);
+  return s;
+}
+
+}  // namespace saferpath::refiner

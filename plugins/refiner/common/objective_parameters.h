@@ -1,0 +1,22 @@
+#pragma once
+// The configuration of the scaling objective, shared by the refiners that use it.
+
+#include "saferpath/parameters.h"
+#include "saferpath/robot_description.h"
+#include "scaling_objective.h"
+
+namespace saferpath::refiner {
+
+// Adds the objective's parameters (weights, threshold δ, tube sampling) to `schema`, with the
+// official SaferPath constants as defaults.
+void add_scaling_objective_parameters(ParameterSchema& schema);
+
+// Reads them back; the tube width defaults to the robot width (tube_width: 0).
+ScalingObjectiveSettings scaling_objective_settings(const Parameters& parameters, const RobotDescription& robot);
+
+// Adds the tube-sampling parameters alone (tube_width, tube_lateral_points,
+// tube_interpolation, tube_first_pose) — for refiners with another objective.
+void add_tube_parameters(ParameterSchema& schema);
+TubeSpec tube_spec(const Parameters& parameters, const RobotDescription& robot);
+
+}  // namespace saferpath::refiner

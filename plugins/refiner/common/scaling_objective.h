@@ -1,0 +1,70 @@
+#pragma once
+// The paper's MP-SVES objective over the anisotropic scaling W = diag(w_x, w_y) of a guidance
+// trajectory, shared by the `mp_sves` and `nlopt` refiners.
+//
+//   X_opt^k = W · X_ref^k                       (robot frame at capture: x forward, y left)
+//   J(W) = Σ_k q_x Δx_k² + q_y Δy_k² + q_θ wrap(Δθ_k)²       tracking ‖X_opt − X_ref‖²_Q
+//        + λ_s Σ_{p ∈ tube} S(p)                             safety
+//        + λ_r ‖W − I‖²                                       regularisation
+//        + w_smooth Σ_k ‖X_opt^{k+1} − X_opt^k‖²                optional smoothness
+//        + w_pen Σ_{p ∈ tube} max(0, S(p) − δ)                  optional constraint penalty
+//   feasible  ⇔  S(p) ≤ δ for every tube point p
+//
+// Headings of X_opt come from its own geometry (direction of travel), not from the reference.
+
+#include <cstdint>
+#include <vector>
+
+#include "saferpath/score_field.h"
+#include "saferpath/trajectory.h"
+#include "saferpath/tube.h"
+
+namespace saferpath::refiner {
+
+struct ScalingObjectiveSettings {
+  double q_x = 100.0, q_y = 100.0, q_theta = 50.0;  // tracking weights
+  double safety_weight = 50.0;                      // λ_s
+  double regularization_weight = 0.0;               // λ_r
+  double smoothness_weight = 0.0;
+  double penalty_weight = 100.0;
+  double threshold = -0.08;                         // δ
+  TubeSpec tube;
+};
+
+// One evaluation of J.
+struct ScalingEvaluation {
+  double cost = 0.0;
+  bool feasible = false;
+  double max_score = 0.0;  // largest tube score
+};
+
+// Evaluates J(W) for one guidance trajectory and field. Keeps scratch buffers, so one object
+// is used by one thread at a time.
+class ScalingObjective {
+ public:
+  // `guidance` in the robot frame at capture (>= 1 pose); `field` must outlive the object.
+  ScalingObjective(const Trajectory& guidance, const ScoreField& field, const ScalingObjectiveSettings& settings);
+
+  ScalingEvaluation evaluate(double w_x, double w_y);
+
+  // The scaled trajectory X_opt for W (headings from geometry), same frame and dt as the guidance.
+  Trajectory trajectory(double w_x, double w_y) const;
+
+  // Score look-ups made so far.
+  std::int64_t lookups() const { return lookups_; }
+
+  const ScalingObjectiveSettings& settings() const { return settings_; }
+
+ private:
+  void scale_into(double w_x, double w_y, std::vector<Pose2>& poses) const;
+
+  const Trajectory& guidance_;
+  const ScoreField& field_;
+  ScalingObjectiveSettings settings_;
+  std::vector<Pose2> poses_;
+  std::vector<Point2> points_;
+  std::vector<double> scores_;
+  std::int64_t lookups_ = 0;
+};
+
+}  // namespace saferpath::refiner

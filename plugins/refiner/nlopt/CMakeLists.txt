@@ -1,0 +1,1 @@
+saferpath_add_plugin(saferpath_refiner_nlopt SOURCES nlopt_refiner.cpp LINK saferpath_refiner_common saferpath_nlopt)

@@ -1,0 +1,1 @@
+saferpath_add_plugin(saferpath_supervisor_emergency_indicator SOURCES emergency_indicator.cpp free_space_side.cpp)

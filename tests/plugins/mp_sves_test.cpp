@@ -1,0 +1,292 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include "analytic_fields.h"
+#include "saferpath/config_validation.h"
+#include "saferpath/plugin_registry.h"
+#include "saferpath/refiner.h"
+#include "saferpath/tube.h"
+#include "sves_optimizer.h"
+
+namespace saferpath {
+namespace {
+
+using refiner::SvesOptimizer;
+using refiner::SvesParticle;
+using refiner::SvesSettings;
+
+// Guidance curving right: x = 0.3 k, y = -0.08 k^2 (k = 0..5), ending at (1.5, -2.0).
+Trajectory curving_right() {
+  std::vector<Point2> p;
+  for (int k = 0; k < 6; ++k) p.push_back({0.3 * k, -0.08 * k * k});
+  return Trajectory::from_points(p, 0.5, Frame::kRobot);
+}
+
+class MpSves : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    registry_ = new PluginRegistry(Logger(LogLevel::kOff));
+    registry_->load_directories({SAFERPATH_BUILD_PLUGIN_DIR});
+  }
+  static void TearDownTestSuite() { delete registry_; }
+
+  std::unique_ptr<Refiner> make(const std::string& yaml, std::uint64_t seed = 1) {
+    DiagnosticList d;
+    const PluginBlock block = ParameterValidator(registry_).validate_plugin(
+        ConfigLoader().load_string(yaml, "t.yaml"), InterfaceKind::kRefiner, "refiner", d);
+    d.throw_if_any();
+    PluginContext ctx;
+    ctx.robot = &robot_;
+    ctx.registry = registry_;
+    ctx.seed = seed;
+    ctx.logger = Logger(LogLevel::kOff);
+    std::unique_ptr<Stage> s = registry_->create(block, ctx);
+    return std::unique_ptr<Refiner>(dynamic_cast<Refiner*>(s.release()));
+  }
+
+  Refinement run(Refiner& r, const Trajectory& t, const ScoreField& f) { return r.refine({t, f, state_}); }
+
+  static PluginRegistry* registry_;
+  RobotDescription robot_;  // width 0.3
+  RobotState state_;
+};
+PluginRegistry* MpSves::registry_ = nullptr;
+
+// Tracking cost sum_k 100 dx^2 + 100 dy^2 + 50 dtheta^2 of W = diag(wx, wy), computed here
+// independently of the refiner's objective code.
+double tracking_cost(const Trajectory& guidance, double wx, double wy, Trajectory* scaled = nullptr) {
+  std::vector<Point2> p;
+  for (const Pose2& q : guidance.poses) p.push_back({wx * q.x, wy * q.y});
+  const Trajectory t = Trajectory::from_points(p, guidance.dt, Frame::kRobot);
+  double c = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const double dx = t.poses[k].x - guidance.poses[k].x, dy = t.poses[k].y - guidance.poses[k].y;
+    const double dth = wrap_angle(t.poses[k].theta - guidance.poses[k].theta);
+    c += 100 * dx * dx + 100 * dy * dy + 50 * dth * dth;
+  }
+  if (scaled) *scaled = t;
+  return c;
+}
+
+TEST_F(MpSves, HalfPlaneObstacleGivesTheNearestFeasibleScaling) {
+  // Obstacle where y < -0.5; the guidance ends at y = -2.0. With the safety reward off
+  // (lambda_s = 0) the problem is "the feasible scaling nearest to the guidance". Golden
+  // answer: a brute-force grid over W, feasibility by the dense independent tube check.
+  const test::HalfPlaneField field(-0.5, 0.5);
+  const Trajectory guidance = curving_right();
+  EXPECT_FALSE(check_tube(guidance, field, 0.3, -0.08).safe);  // the guidance itself is not safe
+  double best = 1e18;
+  for (double wx = 0.5; wx <= 1.5; wx += 0.01)
+    for (double wy = 0.0; wy <= 0.3; wy += 0.002) {
+      Trajectory t;
+      const double c = tracking_cost(guidance, wx, wy, &t);
+      if (c < best && check_tube(t, field, 0.3, -0.08).safe) best = c;
+    }
+  ASSERT_LT(best, 1e17);
+
+  auto r = make("{plugin: mp_sves, samples: 64, iterations: 20, safety_weight: 0}");
+  const Refinement out = run(*r, guidance, field);
+  ASSERT_TRUE(out.feasible) << out.brief_report();
+  EXPECT_TRUE(check_tube(out.trajectory, field, 0.3, -0.08).safe);
+  const double found = tracking_cost(guidance, out.parameters[0], out.parameters[1]);
+  EXPECT_LE(found, best * 1.03) << out.brief_report() << " grid optimum " << best;
+  EXPECT_EQ(out.trajectory.frame, Frame::kRobot);
+  EXPECT_GT(out.evaluations, 0);
+}
+
+TEST_F(MpSves, SafetyRewardTradesClosenessForClearance) {
+  // The paper's objective with the official weights (lambda_s = 50) rewards low scores: the
+  // result is feasible and keeps more clearance than the nearest feasible scaling.
+  const test::HalfPlaneField field(-0.5, 0.5);
+  auto r = make("{plugin: mp_sves}");
+  const Refinement out = run(*r, curving_right(), field);
+  ASSERT_TRUE(out.feasible);
+  EXPECT_TRUE(check_tube(out.trajectory, field, 0.3, -0.08).safe);
+  EXPECT_LT(out.parameters[1], 0.16);
+  EXPECT_GT(check_tube(out.trajectory, field, 0.3, -0.08).max_score, -1.0);
+}
+
+TEST_F(MpSves, CorridorKeepsTheTubeInside) {
+  const test::CorridorField field(0.45, 0.3);
+  auto r = make("{plugin: mp_sves}");
+  const Refinement out = run(*r, curving_right(), field);
+  ASSERT_TRUE(out.feasible);
+  EXPECT_TRUE(check_tube(out.trajectory, field, 0.3, -0.08).safe);
+  EXPECT_LT(std::abs(out.parameters[1]), 0.2);
+}
+
+TEST_F(MpSves, AlreadyFeasibleGuidanceKeepsWEqualToIdentity) {
+  const UniformScoreField free(-1.0);
+  auto r = make("{plugin: mp_sves, warm_start: false}");
+  const Trajectory guidance = curving_right();
+  const Refinement out = run(*r, guidance, free);
+  ASSERT_TRUE(out.feasible);
+  EXPECT_NEAR(out.parameters[0], 1.0, 1e-12);
+  EXPECT_NEAR(out.parameters[1], 1.0, 1e-12);
+  for (std::size_t k = 0; k < guidance.size(); ++k) {
+    EXPECT_NEAR(out.trajectory.poses[k].x, guidance.poses[k].x, 1e-12);
+    EXPECT_NEAR(out.trajectory.poses[k].y, guidance.poses[k].y, 1e-12);
+  }
+}
+
+TEST_F(MpSves, BlockedEverywhereIsInfeasibleAndLeavesTheGuidance) {
+  const UniformScoreField blocked(1.0);
+  auto r = make("{plugin: mp_sves}");
+  const Trajectory guidance = curving_right();
+  const Refinement out = run(*r, guidance, blocked);
+  EXPECT_FALSE(out.feasible);
+  EXPECT_EQ(out.status, "infeasible");
+  ASSERT_EQ(out.trajectory.size(), guidance.size());
+  for (std::size_t k = 0; k < guidance.size(); ++k) EXPECT_DOUBLE_EQ(out.trajectory.poses[k].y, guidance.poses[k].y);
+  EXPECT_TRUE(std::isfinite(out.cost));
+}
+
+TEST_F(MpSves, SameSeedSameResultDifferentSeedDifferentSamples) {
+  const test::HalfPlaneField field(-0.5, 0.5);
+  auto a = make("{plugin: mp_sves}", 7), b = make("{plugin: mp_sves}", 7), c = make("{plugin: mp_sves}", 8);
+  const Refinement ra = run(*a, curving_right(), field), rb = run(*b, curving_right(), field),
+                   rc = run(*c, curving_right(), field);
+  EXPECT_EQ(ra.parameters, rb.parameters);
+  EXPECT_EQ(ra.cost, rb.cost);
+  EXPECT_NE(ra.parameters, rc.parameters);
+  // reset() restores the initial state: the same answer again.
+  a->reset();
+  EXPECT_EQ(run(*a, curving_right(), field).parameters, ra.parameters);
+}
+
+TEST_F(MpSves, WarmStartBeginsAtThePreviousSolution) {
+  const test::HalfPlaneField field(-0.5, 0.5);
+  auto cold = make("{plugin: mp_sves, warm_start: false, iterations: 1, samples: 2, particles: 1}");
+  auto warm = make("{plugin: mp_sves, warm_start: true, iterations: 1, samples: 2, particles: 1}");
+  auto full = make("{plugin: mp_sves}");
+  const Refinement solved = run(*full, curving_right(), field);
+  ASSERT_TRUE(solved.feasible);
+  // With almost no search, only a warm start from a good solution finds a feasible one.
+  Refinement w = run(*warm, curving_right(), field);
+  for (int i = 0; i < 30 && !w.feasible; ++i) w = run(*warm, curving_right(), field);
+  const Refinement c = run(*cold, curving_right(), field);
+  EXPECT_FALSE(c.feasible);
+  if (w.feasible) {
+    const Refinement again = run(*warm, curving_right(), field);
+    EXPECT_TRUE(again.feasible);  // the warm start itself (evaluated as the mean) is feasible
+  }
+}
+
+TEST_F(MpSves, RejectsBoundsWithoutIdentity) {
+  EXPECT_THROW(make("{plugin: mp_sves, scale_bounds: [1.5, 3, -1, 1]}"), ConfigError);
+}
+
+// ---- The update rules of the optimiser itself ----
+
+TEST(SvesOptimizer, OfficialSingleGaussianStepByHand) {
+  // P = 1, gamma = 0: the official rule. mu = (1, 1), C = 0.04 I, eta = 0.7, three samples with
+  // costs 3, 1, 2; adaptive temperature lambda = max(0.02, (3 - 1) / 10) = 0.2.
+  SvesSettings s;
+  s.particles = 1;
+  s.kernel_weight = 0.0;
+  s.step = 0.7;
+  s.max_variance = 10.0;
+  SvesOptimizer opt(s, 1);
+  const std::vector<double> costs{3.0, 1.0, 2.0};
+  EXPECT_DOUBLE_EQ(opt.temperature_for(costs), 0.2);
+  const std::vector<double> w = SvesOptimizer::softmax_weights(costs, 0.2);
+  const double z = std::exp(-10.0) + 1.0 + std::exp(-5.0);
+  EXPECT_NEAR(w[0], std::exp(-10.0) / z, 1e-15);
+  EXPECT_NEAR(w[1], 1.0 / z, 1e-15);
+  EXPECT_NEAR(w[2], std::exp(-5.0) / z, 1e-15);
+
+  SvesParticle particle{{1.0, 1.0}, 0.04 * Eigen::Matrix2d::Identity()};
+  const std::vector<Eigen::Vector2d> samples{{1.1, 0.9}, {0.8, 1.2}, {1.0, 1.0}};
+  opt.update(particle, samples, w, Eigen::Vector2d::Zero());
+  // mu' = mu + eta * sum w_i d_i, with d = (0.1, -0.1), (-0.2, 0.2), (0, 0).
+  const double mx = 1.0 + 0.7 * (w[0] * 0.1 + w[1] * -0.2);
+  const double my = 1.0 + 0.7 * (w[0] * -0.1 + w[1] * 0.2);
+  EXPECT_NEAR(particle.mean.x(), mx, 1e-14);
+  EXPECT_NEAR(particle.mean.y(), my, 1e-14);
+  // C' = C + eta * sum (w_i - 1/3) d_i d_i^T: d_0 d_0^T = 0.01 [1 -1; -1 1], d_1 d_1^T = 0.04 [1 -1; -1 1].
+  const double a = 0.7 * ((w[0] - 1.0 / 3) * 0.01 + (w[1] - 1.0 / 3) * 0.04);
+  EXPECT_NEAR(particle.covariance(0, 0), 0.04 + a, 1e-14);
+  EXPECT_NEAR(particle.covariance(1, 1), 0.04 + a, 1e-14);
+  EXPECT_NEAR(particle.covariance(0, 1), -a, 1e-14);
+}
+
+TEST(SvesOptimizer, SoftmaxNeverNaN) {
+  const std::vector<double> huge{1e6, 1e6 + 1.0, 1e6 + 50.0};
+  std::vector<double> w = SvesOptimizer::softmax_weights(huge, 0.02);
+  double sum = 0;
+  for (double x : w) {
+    EXPECT_TRUE(std::isfinite(x));
+    sum += x;
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+  EXPECT_NEAR(w[0], 1.0, 1e-12);
+  w = SvesOptimizer::softmax_weights({-1850.0, -1850.0, -1850.0}, 0.02);  // official overflow case
+  for (double x : w) EXPECT_NEAR(x, 1.0 / 3, 1e-15);
+  w = SvesOptimizer::softmax_weights({std::nan(""), 2.0, HUGE_VAL}, 1.0);
+  EXPECT_EQ(w[0], 0.0);
+  EXPECT_EQ(w[1], 1.0);
+  EXPECT_EQ(w[2], 0.0);
+}
+
+TEST(SvesOptimizer, HugeAndEqualCostsStayFinite) {
+  SvesSettings s;
+  SvesOptimizer opt(s, 3);
+  const auto equal = opt.minimize([](const Eigen::Vector2d&) { return refiner::SvesEvaluation{1e6, false}; }, {1, 1});
+  EXPECT_TRUE(equal.best.allFinite());
+  for (const SvesParticle& p : equal.particles) {
+    EXPECT_TRUE(p.mean.allFinite());
+    EXPECT_TRUE(p.covariance.allFinite());
+  }
+  EXPECT_FALSE(equal.feasible);
+}
+
+TEST(SvesOptimizer, CovarianceRepairKeepsItPositiveDefiniteAndBounded) {
+  SvesSettings s;
+  s.min_variance = 1e-4;
+  s.max_variance = 0.5;
+  SvesOptimizer opt(s, 1);
+  Eigen::Matrix2d bad;
+  bad << 0.1, 0.3, 0.3, 0.1;  // eigenvalues 0.4 and -0.2
+  const Eigen::Matrix2d fixed = opt.repair_covariance(bad);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(fixed);
+  EXPECT_NEAR(eig.eigenvalues()[0], 1e-4, 1e-12);
+  EXPECT_NEAR(eig.eigenvalues()[1], 0.4, 1e-12);
+  EXPECT_EQ(Eigen::LLT<Eigen::Matrix2d>(fixed).info(), Eigen::Success);
+}
+
+TEST(SvesOptimizer, RepulsionPushesMeansApart) {
+  // A bowl with its minimum at (1, 1): without repulsion every particle collapses onto it;
+  // with it the means stay spread.
+  const auto bowl = [](const Eigen::Vector2d& w) {
+    return refiner::SvesEvaluation{100.0 * (w - Eigen::Vector2d(1, 1)).squaredNorm(), true};
+  };
+  const auto spread = [&](double gamma) {
+    SvesSettings s;
+    s.particles = 4;
+    s.kernel_weight = gamma;
+    s.bandwidth = 0.2;
+    s.iterations = 30;
+    SvesOptimizer opt(s, 11);
+    const auto r = opt.minimize(bowl, {1, 1});
+    double closest = 1e9;
+    for (std::size_t p = 0; p < r.particles.size(); ++p)
+      for (std::size_t q = p + 1; q < r.particles.size(); ++q)
+        closest = std::min(closest, (r.particles[p].mean - r.particles[q].mean).norm());
+    return closest;
+  };
+  const double without = spread(0.0), with = spread(0.05);
+  EXPECT_LT(without, 0.05);
+  EXPECT_GT(with, 2.0 * without);
+  EXPECT_GT(with, 0.05);
+  // The repulsion direction: away from the other particle.
+  std::vector<SvesParticle> two{{{0, 0}, Eigen::Matrix2d::Identity()}, {{1, 0}, Eigen::Matrix2d::Identity()}};
+  EXPECT_LT(SvesOptimizer::repulsion(two, 0, 1.0).x(), 0.0);
+  EXPECT_GT(SvesOptimizer::repulsion(two, 1, 1.0).x(), 0.0);
+}
+
+}  // namespace
+}  // namespace saferpath
