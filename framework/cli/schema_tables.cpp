@@ -20,10 +20,14 @@ void collect(const ParameterSchema& schema, const std::string& prefix, std::vect
     if (s.type() == ParamType::kPlugin) type = std::string("plugin (") + to_string(s.plugin_interface()) + ")";
     std::string def = s.is_required() ? "required" : s.default_text();
     if (s.type() == ParamType::kSection) def = s.is_required() ? "required" : "";
+    if (s.type() == ParamType::kSectionList) def = "[]";
+    if (s.type() == ParamType::kSectionMap) def = "{}";
     if (!s.is_required() && !s.has_default()) def = "(optional)";
     rows.push_back({name, type, def, s.unit_text(), s.type() == ParamType::kPlugin ? "" : s.constraint_text(),
                     s.description()});
     if (s.type() == ParamType::kSection) collect(*s.section(), name + ".", rows);
+    if (s.type() == ParamType::kSectionList) collect(*s.section(), name + "[].", rows);
+    if (s.type() == ParamType::kSectionMap) collect(*s.section(), name + ".NAME.", rows);
   }
 }
 

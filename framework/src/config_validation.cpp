@@ -115,6 +115,8 @@ std::string type_expectation(const ParameterSpec& spec) {
     case ParamType::kStrings: return "wrong type: expected a list of strings";
     case ParamType::kPoints: return "wrong type: expected a list of [x, y] points, e.g. [[0, 0], [0.5, 0]]";
     case ParamType::kSection: return "wrong type: expected a mapping of keys";
+    case ParamType::kSectionList: return "wrong type: expected a list of mappings";
+    case ParamType::kSectionMap: return "wrong type: expected a mapping of names to mappings";
     case ParamType::kPlugin: return "wrong type: expected a plugin name or {plugin: NAME, ...}";
   }
   return "wrong type";
@@ -179,7 +181,9 @@ Parameters ParameterValidator::validate(const ConfigNode& node, const ParameterS
       diagnostics.add(value ? value->location() : node.location(), path, value ? value->summary() : "", rule);
     };
 
-    if (value == nullptr || (value->is_null() && spec.type() != ParamType::kSection)) {
+    const bool container = spec.type() == ParamType::kSection || spec.type() == ParamType::kSectionList ||
+                           spec.type() == ParamType::kSectionMap;
+    if (value == nullptr || (value->is_null() && !container)) {
       if (value != nullptr && spec.is_required()) {
         fail("no value given; required (" + std::string(to_string(spec.type())) + ": " + spec.description() + ")");
         continue;
@@ -190,6 +194,10 @@ Parameters ParameterValidator::validate(const ConfigNode& node, const ParameterS
       }
       if (spec.type() == ParamType::kSection) {
         stored.value = validate(ConfigNode::null(node.location()), *spec.section(), path, diagnostics);
+      } else if (spec.type() == ParamType::kSectionList) {
+        stored.value = std::vector<Parameters>{};
+      } else if (spec.type() == ParamType::kSectionMap) {
+        stored.value = std::vector<std::pair<std::string, Parameters>>{};
       } else if (spec.type() == ParamType::kPlugin) {
         ConfigNode shorthand = ConfigNode::scalar(spec.default_plugin(), node.location());
         stored.value = validate_plugin(shorthand, spec.plugin_interface(), path, diagnostics);
@@ -295,6 +303,22 @@ Parameters ParameterValidator::validate(const ConfigNode& node, const ParameterS
       case ParamType::kSection:
         stored.value = validate(v, *spec.section(), path, diagnostics);
         break;
+      case ParamType::kSectionList: {
+        if (!v.is_sequence() && !v.is_null()) { fail(type_expectation(spec)); continue; }
+        std::vector<Parameters> items;
+        for (std::size_t i = 0; i < v.items().size(); ++i)
+          items.push_back(validate(v.items()[i], *spec.section(), path + "[" + std::to_string(i) + "]", diagnostics));
+        stored.value = std::move(items);
+        break;
+      }
+      case ParamType::kSectionMap: {
+        if (!v.is_map() && !v.is_null()) { fail(type_expectation(spec)); continue; }
+        std::vector<std::pair<std::string, Parameters>> items;
+        for (const ConfigNode::Entry& e : v.entries())
+          items.emplace_back(e.key, validate(e.value, *spec.section(), path + "." + e.key, diagnostics));
+        stored.value = std::move(items);
+        break;
+      }
       case ParamType::kPlugin:
         stored.value = validate_plugin(v, spec.plugin_interface(), path, diagnostics);
         break;
@@ -418,6 +442,16 @@ ConfigNode to_config_node(const Parameters& parameters) {
         }
         break;
       case ParamType::kSection: node = to_config_node(std::get<Parameters>(v->value)); break;
+      case ParamType::kSectionList:
+        node = ConfigNode::sequence(where);
+        for (const Parameters& item : std::get<std::vector<Parameters>>(v->value))
+          node.items().push_back(to_config_node(item));
+        break;
+      case ParamType::kSectionMap:
+        node = ConfigNode::map(where);
+        for (const auto& [key, item] : std::get<std::vector<std::pair<std::string, Parameters>>>(v->value))
+          node.set(key, to_config_node(item), item.location());
+        break;
       case ParamType::kPlugin: node = plugin_node(std::get<PluginBlock>(v->value)); break;
     }
     out.set(spec.name(), std::move(node), where);

@@ -22,6 +22,8 @@ const char* to_string(ParamType type) {
     case ParamType::kStrings: return "list of strings";
     case ParamType::kPoints: return "list of [x, y]";
     case ParamType::kSection: return "section";
+    case ParamType::kSectionList: return "list of sections";
+    case ParamType::kSectionMap: return "map of sections";
     case ParamType::kPlugin: return "plugin";
   }
   return "?";
@@ -98,7 +100,7 @@ ParameterSpec& ParameterSpec::default_value(Value value) {
 
 bool ParameterSpec::has_default() const {
   if (required_) return false;
-  if (type_ == ParamType::kSection) return true;
+  if (type_ == ParamType::kSection || type_ == ParamType::kSectionList || type_ == ParamType::kSectionMap) return true;
   if (type_ == ParamType::kPlugin) return !default_plugin_.empty();
   return !std::holds_alternative<std::monostate>(default_);
 }
@@ -149,7 +151,7 @@ std::string ParameterSpec::constraint_text() const {
 }
 
 std::string ParameterSpec::default_text() const {
-  if (type_ == ParamType::kSection) return "";
+  if (type_ == ParamType::kSection || type_ == ParamType::kSectionList || type_ == ParamType::kSectionMap) return "";
   if (type_ == ParamType::kPlugin) return default_plugin_;
   struct Visitor {
     std::string operator()(std::monostate) const { return ""; }
@@ -223,6 +225,16 @@ ParameterSpec& ParameterSchema::add_points(const std::string& name, std::vector<
 }
 ParameterSpec& ParameterSchema::add_section(const std::string& name, ParameterSchema schema, std::string d) {
   ParameterSpec& spec = add(ParameterSpec(name, ParamType::kSection, std::move(d)));
+  spec.section_ = std::make_shared<const ParameterSchema>(std::move(schema));
+  return spec;
+}
+ParameterSpec& ParameterSchema::add_section_list(const std::string& name, ParameterSchema schema, std::string d) {
+  ParameterSpec& spec = add(ParameterSpec(name, ParamType::kSectionList, std::move(d)));
+  spec.section_ = std::make_shared<const ParameterSchema>(std::move(schema));
+  return spec;
+}
+ParameterSpec& ParameterSchema::add_section_map(const std::string& name, ParameterSchema schema, std::string d) {
+  ParameterSpec& spec = add(ParameterSpec(name, ParamType::kSectionMap, std::move(d)));
   spec.section_ = std::make_shared<const ParameterSchema>(std::move(schema));
   return spec;
 }
@@ -309,6 +321,12 @@ const std::vector<Point2>& Parameters::get_points(const std::string& n) const {
 }
 const Parameters& Parameters::get_section(const std::string& n) const {
   return std::get<Parameters>(stored(n, ParamType::kSection).value);
+}
+const std::vector<Parameters>& Parameters::get_section_list(const std::string& n) const {
+  return std::get<std::vector<Parameters>>(stored(n, ParamType::kSectionList).value);
+}
+const std::vector<std::pair<std::string, Parameters>>& Parameters::get_section_map(const std::string& n) const {
+  return std::get<std::vector<std::pair<std::string, Parameters>>>(stored(n, ParamType::kSectionMap).value);
 }
 const PluginBlock& Parameters::get_plugin(const std::string& n) const {
   return std::get<PluginBlock>(stored(n, ParamType::kPlugin).value);

@@ -14,7 +14,8 @@ namespace saferpath {
 struct Parameters::StoredValue {
   ParamType type = ParamType::kBool;
   std::variant<std::monostate, bool, std::int64_t, double, std::string, std::vector<double>,
-               std::vector<std::string>, std::vector<Point2>, Parameters, PluginBlock>
+               std::vector<std::string>, std::vector<Point2>, Parameters, PluginBlock, std::vector<Parameters>,
+               std::vector<std::pair<std::string, Parameters>>>
       value;
   bool given = false;    // written in configuration (not a default)
   bool present = false;  // false only for optional parameters left out

@@ -176,3 +176,55 @@ TEST(NearestName, FindsTyposOnly) {
 
 }  // namespace
 }  // namespace saferpath
+
+namespace saferpath {
+namespace {
+
+ParameterSchema world_like_schema() {
+  ParameterSchema box;
+  box.add_double("size", 1.0, "Edge").greater_than(0);
+  box.add_points("corners", {}, "Corners").optional();
+  ParameterSchema method;
+  method.add_int("trials", 1, "Trials").at_least(1);
+  ParameterSchema s;
+  s.add_section_list("boxes", box, "Obstacles");
+  s.add_section_map("methods", method, "Methods by name");
+  return s;
+}
+
+TEST(Validation, SectionListsAndMapsValidateEveryItem) {
+  const ConfigNode root = ConfigLoader().load_string(
+      "boxes:\n  - {size: 2}\n  - {size: -1}\n  - {sise: 1}\nmethods:\n  a: {trials: 3}\n  b: {trials: 0}\n", "w.yaml");
+  DiagnosticList d;
+  const Parameters p = ParameterValidator(nullptr).validate(root, world_like_schema(), "", d);
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_EQ(d.items()[0].key_path, "boxes[1].size");
+  EXPECT_EQ(d.items()[0].location.line, 3);
+  EXPECT_EQ(d.items()[1].key_path, "boxes[2].sise");
+  EXPECT_NE(d.items()[1].rule.find("did you mean 'size'"), std::string::npos);
+  EXPECT_EQ(d.items()[2].key_path, "methods.b.trials");
+
+  const Parameters ok = ParameterValidator(nullptr).validate_or_throw(
+      ConfigLoader().load_string("boxes: [{size: 2}, {}]\nmethods: {x: {}, y: {trials: 4}}\n", "w.yaml"),
+      world_like_schema());
+  ASSERT_EQ(ok.get_section_list("boxes").size(), 2u);
+  EXPECT_DOUBLE_EQ(ok.get_section_list("boxes")[1].get_double("size"), 1.0);
+  EXPECT_EQ(ok.get_section_list("boxes")[0].key_path(), "boxes[0]");
+  const auto& methods = ok.get_section_map("methods");
+  ASSERT_EQ(methods.size(), 2u);
+  EXPECT_EQ(methods[0].first, "x");
+  EXPECT_EQ(methods[1].second.get_int("trials"), 4);
+  // Dumped and re-read, the same values.
+  const std::string dumped = to_yaml(to_config_node(ok));
+  const Parameters again =
+      ParameterValidator(nullptr).validate_or_throw(ConfigLoader().load_string(dumped, "d.yaml"), world_like_schema());
+  EXPECT_EQ(to_yaml(to_config_node(again)), dumped);
+  // Absent means empty.
+  const Parameters empty = ParameterValidator(nullptr).validate_or_throw(ConfigLoader().load_string("{}", "e.yaml"),
+                                                                         world_like_schema());
+  EXPECT_TRUE(empty.get_section_list("boxes").empty());
+  EXPECT_TRUE(empty.get_section_map("methods").empty());
+}
+
+}  // namespace
+}  // namespace saferpath

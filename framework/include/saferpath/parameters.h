@@ -28,6 +28,8 @@ enum class ParamType {
   kStrings,  // list of strings
   kPoints,   // list of [x, y] pairs, metres
   kSection,  // a nested mapping with its own schema
+  kSectionList,  // a list of mappings, each with the same schema (e.g. a world's obstacles)
+  kSectionMap,   // a mapping from names to mappings with the same schema (e.g. experiment methods)
   kPlugin,   // a nested plugin block {plugin: NAME, ...its parameters} of one interface
 };
 
@@ -119,6 +121,10 @@ class ParameterSchema {
   ParameterSpec& add_points(const std::string& name, std::vector<Point2> default_value, std::string description);
   // A nested mapping validated against `schema`; absent means all of its defaults.
   ParameterSpec& add_section(const std::string& name, ParameterSchema schema, std::string description);
+  // A list of mappings validated against `schema`; absent means an empty list.
+  ParameterSpec& add_section_list(const std::string& name, ParameterSchema schema, std::string description);
+  // A mapping NAME -> mapping, each validated against `schema`, in file order; absent = empty.
+  ParameterSpec& add_section_map(const std::string& name, ParameterSchema schema, std::string description);
   // A nested plugin of interface `kind`; `default_plugin` "" makes it required.
   ParameterSpec& add_plugin(const std::string& name, InterfaceKind kind, std::string default_plugin,
                             std::string description);
@@ -162,6 +168,8 @@ class Parameters {
   const std::vector<std::string>& get_strings(const std::string& name) const;
   const std::vector<Point2>& get_points(const std::string& name) const;
   const Parameters& get_section(const std::string& name) const;
+  const std::vector<Parameters>& get_section_list(const std::string& name) const;
+  const std::vector<std::pair<std::string, Parameters>>& get_section_map(const std::string& name) const;
   const PluginBlock& get_plugin(const std::string& name) const;
 
   // Throws ConfigError for parameter `name` (its location, key path and value) breaking `rule`.
