@@ -29,3 +29,17 @@ target_compile_definitions(bench_tsm PRIVATE
   SAFERPATH_BUILD_PLUGIN_DIR="${SAFERPATH_BUILD_PLUGIN_DIR}")
 set_target_properties(bench_tsm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(bench_tsm saferpath_mapper_tsm saferpath_depth_sim_depth)
+
+# Refiners on TSM fields of rendered scenes: MP-SVES settings and the Ipopt comparison.
+add_executable(bench_refiners refiner_bench.cpp)
+target_link_libraries(bench_refiners PRIVATE saferpath::core benchmark::benchmark saferpath_warnings opencv_imgproc)
+target_compile_definitions(bench_refiners PRIVATE
+  SAFERPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SAFERPATH_BUILD_PLUGIN_DIR="${SAFERPATH_BUILD_PLUGIN_DIR}")
+set_target_properties(bench_refiners PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(bench_refiners saferpath_mapper_tsm saferpath_depth_sim_depth saferpath_refiner_mp_sves saferpath_refiner_ipopt)
+
+# Simulator: rendering, clearance, physics step.
+add_executable(bench_sim sim_bench.cpp)
+target_link_libraries(bench_sim PRIVATE saferpath::sim benchmark::benchmark saferpath_warnings)
+set_target_properties(bench_sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -41,3 +41,4 @@ target_link_libraries(saferpath_core
 target_compile_features(saferpath_core PUBLIC cxx_std_17)
 
 add_subdirectory(cli)
+add_subdirectory(sim)

@@ -57,7 +57,7 @@ endif()
 # Refiners: MP-SVES (plugin through the registry, and its optimiser compiled in directly).
 saferpath_add_test(mp_sves_tests LABELS core
   SOURCES plugins/mp_sves_test.cpp ${PROJECT_SOURCE_DIR}/plugins/refiner/mp_sves/sves_optimizer.cpp
-  LINK Eigen3::Eigen)
+  LINK Eigen3::Eigen saferpath_refiner_common)
 target_include_directories(mp_sves_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/refiner/mp_sves)
 add_dependencies(mp_sves_tests saferpath_refiner_mp_sves)
 
@@ -75,3 +75,10 @@ add_dependencies(tsm_tests saferpath_mapper_tsm saferpath_depth_sim_depth)
 # Supervisors: the emergency indicator.
 saferpath_add_test(emergency_indicator_tests LABELS core SOURCES plugins/emergency_indicator_test.cpp)
 add_dependencies(emergency_indicator_tests saferpath_supervisor_emergency_indicator)
+
+# Simulator: world, renderer, simulated robot, latency.
+saferpath_add_test(sim_tests LABELS core SOURCES sim/world_test.cpp sim/camera_renderer_test.cpp sim/sim_robot_test.cpp sim/randomiser_test.cpp sim/latency_test.cpp LINK saferpath::sim opencv_calib3d)
+
+# Refiners: the NLopt and Ipopt solvers of the same safety problem.
+saferpath_add_test(solver_refiner_tests LABELS core SOURCES plugins/solver_refiners_test.cpp)
+add_dependencies(solver_refiner_tests saferpath_refiner_nlopt saferpath_refiner_ipopt)

@@ -135,6 +135,28 @@ GroundProjection CameraModel::project_ground_with_jacobian(Point2 ground) const 
   return out;
 }
 
+GroundProjector::GroundProjector(const CameraModel& camera) {
+  const auto o = camera.robot_to_camera(0.0, 0.0, 0.0);
+  const auto ex = camera.robot_to_camera(1.0, 0.0, 0.0);
+  const auto ey = camera.robot_to_camera(0.0, 1.0, 0.0);
+  for (int i = 0; i < 3; ++i) {
+    a_[3 * i + 0] = ex[i] - o[i];
+    a_[3 * i + 1] = ey[i] - o[i];
+    a_[3 * i + 2] = o[i];
+  }
+  const auto& k = camera.intrinsics();
+  k1_ = k.distortion[0];
+  k2_ = k.distortion[1];
+  p1_ = k.distortion[2];
+  p2_ = k.distortion[3];
+  k3_ = k.distortion[4];
+  fx_ = k.fx;
+  fy_ = k.fy;
+  cx_ = k.cx;
+  cy_ = k.cy;
+  fov_r2_ = camera.field_of_view_radius2();
+}
+
 CameraModel CameraModel::resized(int width, int height) const {
   Intrinsics k = intrinsics_;
   const double sx = static_cast<double>(width) / k.width;

@@ -164,6 +164,29 @@ TEST(CameraModel, GroundJacobianMatchesFiniteDifferencesWithDistortionAndPitch) 
   EXPECT_FALSE(flat.project_ground_with_jacobian({std::nan(""), 0.0}).in_front);
 }
 
+TEST(GroundProjector, MatchesProjectGroundAndVisibility) {
+  const CameraModel cam = go2_like_camera();
+  const GroundProjector fast(cam);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> x(-1.0, 6.0), y(-4.0, 4.0);
+  int in_view = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Point2 g{x(rng), y(rng)};
+    Pixel px;
+    const GroundProjector::Result r = fast.project(g, px);
+    const auto expected = cam.project_ground(g);
+    ASSERT_EQ(r != GroundProjector::Result::kBehind, expected.has_value());
+    if (!expected) continue;
+    // Relative agreement: points near the camera plane project millions of pixels away.
+    EXPECT_NEAR(px.u, expected->u, 1e-9 * std::max(1.0, std::abs(expected->u)));
+    EXPECT_NEAR(px.v, expected->v, 1e-9 * std::max(1.0, std::abs(expected->v)));
+    const bool inside = px.u >= -0.5 && px.u < 95.5 && px.v >= -0.5 && px.v < 95.5;
+    EXPECT_EQ(r == GroundProjector::Result::kInFieldOfView && inside, cam.is_visible(g));
+    in_view += cam.is_visible(g) ? 1 : 0;
+  }
+  EXPECT_GT(in_view, 100);
+}
+
 TEST(CameraModel, RejectsUnusableValues) {
   CameraModel::Intrinsics k{51.3, 91.1, 48.3, 48.5, {}, 96, 96};
   EXPECT_THROW(CameraModel(k, CameraModel::Mount{0.0, 0, 0, 0}), std::invalid_argument);

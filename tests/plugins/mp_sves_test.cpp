@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -10,6 +11,7 @@
 #include "saferpath/plugin_registry.h"
 #include "saferpath/refiner.h"
 #include "saferpath/tube.h"
+#include "scaling_objective.h"
 #include "sves_optimizer.h"
 
 namespace saferpath {
@@ -178,6 +180,39 @@ TEST_F(MpSves, WarmStartBeginsAtThePreviousSolution) {
 
 TEST_F(MpSves, RejectsBoundsWithoutIdentity) {
   EXPECT_THROW(make("{plugin: mp_sves, scale_bounds: [1.5, 3, -1, 1]}"), ConfigError);
+}
+
+TEST(ScalingObjective, TubePointsEqualTheCoreTubeOfTheScaledTrajectory) {
+  // The objective builds its tube without trigonometry; it must be exactly the core's tube.
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> w(-2.0, 2.0);
+  std::vector<Point2> p{{0, 0}, {0, 0}, {0.3, 0.1}, {0.6, 0.1}, {0.6, 0.1}, {0.9, -0.4}, {1.2, -0.5}};
+  const Trajectory guidance = Trajectory::from_points(p, 0.5, Frame::kRobot);
+  const UniformScoreField field(-1.0);
+  refiner::ScalingObjectiveSettings settings;
+  settings.tube.width = 0.4;
+  settings.tube.lateral_points = 4;
+  settings.tube.interpolation = 2;
+  settings.tube.first_pose = 1;
+  refiner::ScalingObjective objective(guidance, field, settings);
+  for (int i = 0; i < 100; ++i) {
+    const double wx = i == 0 ? 0.0 : w(rng), wy = i == 0 ? 0.0 : w(rng);  // W = 0: nothing moves
+    objective.evaluate(wx, wy);
+    std::vector<Point2> expected;
+    append_tube_points(objective.trajectory(wx, wy).poses, settings.tube, expected);
+    const std::vector<Point2>& got = objective.last_tube_points();
+    ASSERT_EQ(got.size(), expected.size());
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      EXPECT_NEAR(got[k].x, expected[k].x, 1e-12) << i << " " << k;
+      EXPECT_NEAR(got[k].y, expected[k].y, 1e-12) << i << " " << k;
+    }
+  }
+  // Tracking cost of W = I is zero, and the uniform field adds lambda_s * (-1) per point.
+  settings.penalty_weight = 0;
+  refiner::ScalingObjective identity(guidance, field, settings);
+  const auto e = identity.evaluate(1.0, 1.0);
+  EXPECT_NEAR(e.cost, -50.0 * static_cast<double>(tube_point_count(guidance.size(), settings.tube)), 1e-9);
+  EXPECT_TRUE(e.feasible);
 }
 
 // ---- The update rules of the optimiser itself ----

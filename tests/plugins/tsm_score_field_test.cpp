@@ -154,7 +154,7 @@ TEST(TsmScoreField, ExactGradientMatchesFiniteDifferences) {
     double s = 0;
     Point2 grad;
     field.score_with_gradient(&g, 1, &s, &grad);
-    EXPECT_NEAR(s, field.score(g), 1e-12);
+    EXPECT_NEAR(s, field.score(g), 1e-8);  // two computation orders of the same projection
     const double fx = (field.score({g.x + h, g.y}) - field.score({g.x - h, g.y})) / (2 * h);
     const double fy = (field.score({g.x, g.y + h}) - field.score({g.x, g.y - h})) / (2 * h);
     const double tol = 1e-4 * (1.0 + std::abs(fx) + std::abs(fy));

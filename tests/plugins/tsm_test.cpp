@@ -112,6 +112,9 @@ TEST_F(Tsm, OutOfViewPolicyIsConfigurable) {
   EXPECT_FALSE(strict->is_observed(behind));
   EXPECT_FALSE(strict->is_observed(near_floor));
   EXPECT_LT(strict->score(near_floor), 0.0);  // below the image: the forced-free bottom row
+  // Beside the robot, below the image and outside it laterally: still the near floor.
+  EXPECT_LT(strict->score({0.15, 0.25}), 0.0);
+  EXPECT_LT(strict->score({0.15, -0.25}), 0.0);
   const auto free_view = make("{plugin: tsm, out_of_view: free, below_view: out_of_view}")->map(o);
   EXPECT_DOUBLE_EQ(free_view->score(behind), -1.0);
   EXPECT_DOUBLE_EQ(free_view->score(near_floor), -1.0);

@@ -89,12 +89,80 @@ class CameraModel {
   // The same camera for images resized to width x height (intrinsics scaled per axis).
   CameraModel resized(int width, int height) const;
 
+  // Squared radius, in normalised (undistorted) image coordinates, of the image's field of
+  // view (with a 5 % margin): the bound is_visible() applies.
+  double field_of_view_radius2() const { return max_normalized_radius2_; }
+
  private:
   Intrinsics intrinsics_;
   Mount mount_;
   // Rows are the camera X, Y, Z axes in robot coordinates.
   std::array<double, 9> rotation_{1, 0, 0, 0, 1, 0, 0, 0, 1};
   double max_normalized_radius2_ = 0.0;  // squared radius of the undistorted image corners
+};
+
+// The projection of ground points (z = 0, robot frame) to pixels, inlined for tight loops
+// (score-field look-ups run tens of thousands of times per frame). For ground points the map
+// robot (x, y) -> camera (X, Y, Z) is affine, so it is precomputed; results equal
+// CameraModel::project_ground() to rounding. Immutable; thread-safe.
+class GroundProjector {
+ public:
+  enum class Result { kBehind, kOutsideFieldOfView, kInFieldOfView };
+
+  explicit GroundProjector(const CameraModel& camera);
+
+  // Computes the pixel of `ground` unless it is behind the camera (kBehind: `pixel` untouched).
+  // kOutsideFieldOfView: in front, but beyond the undistorted field of view (the pixel is
+  // computed, but distortion makes it unreliable there). The pixel may lie outside the image.
+  Result project(Point2 ground, Pixel& pixel) const {
+    const double X = a_[0] * ground.x + a_[1] * ground.y + a_[2];
+    const double Y = a_[3] * ground.x + a_[4] * ground.y + a_[5];
+    const double Z = a_[6] * ground.x + a_[7] * ground.y + a_[8];
+    if (!(Z > 1e-6)) return Result::kBehind;  // also NaN
+    const double inv = 1.0 / Z;
+    const double xn = X * inv, yn = Y * inv;
+    const double r2 = xn * xn + yn * yn;
+    const double radial = 1.0 + r2 * (k1_ + r2 * (k2_ + r2 * k3_));
+    const double xd = xn * radial + 2.0 * p1_ * xn * yn + p2_ * (r2 + 2.0 * xn * xn);
+    const double yd = yn * radial + p1_ * (r2 + 2.0 * yn * yn) + 2.0 * p2_ * xn * yn;
+    pixel.u = fx_ * xd + cx_;
+    pixel.v = fy_ * yd + cy_;
+    return r2 <= fov_r2_ ? Result::kInFieldOfView : Result::kOutsideFieldOfView;
+  }
+
+  // project() for `count` points at once, without branches (so the compiler can vectorise):
+  // u[i], v[i] and result[i] (as the Result enum's underlying value; u/v are 0 for kBehind).
+  void project_batch(const Point2* __restrict ground, std::size_t count, double* __restrict u,
+                     double* __restrict v, unsigned char* __restrict result) const {
+    // Locals, so that stores through u/v/result cannot alias the coefficients.
+    const double a0 = a_[0], a1 = a_[1], a2 = a_[2], a3 = a_[3], a4 = a_[4], a5 = a_[5], a6 = a_[6], a7 = a_[7],
+                 a8 = a_[8];
+    const double k1 = k1_, k2 = k2_, k3 = k3_, p1 = p1_, p2 = p2_, fx = fx_, fy = fy_, cx = cx_, cy = cy_;
+    const double fov = fov_r2_;
+    for (std::size_t i = 0; i < count; ++i) {
+      const double x = ground[i].x, y = ground[i].y;
+      const double X = a0 * x + a1 * y + a2;
+      const double Y = a3 * x + a4 * y + a5;
+      const double Z = a6 * x + a7 * y + a8;
+      // Arithmetic instead of branches: front is 1.0 or 0.0.
+      const double front = static_cast<double>(Z > 1e-6);
+      const double inv = 1.0 / (front * Z + (1.0 - front));
+      const double xn = X * inv, yn = Y * inv;
+      const double r2 = xn * xn + yn * yn;
+      const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
+      const double xd = xn * radial + 2.0 * p1 * xn * yn + p2 * (r2 + 2.0 * xn * xn);
+      const double yd = yn * radial + p1 * (r2 + 2.0 * yn * yn) + 2.0 * p2 * xn * yn;
+      u[i] = front * (fx * xd + cx);
+      v[i] = front * (fy * yd + cy);
+      result[i] = static_cast<unsigned char>(static_cast<int>(front) * (1 + static_cast<int>(r2 <= fov)));
+    }
+  }
+
+ private:
+  double a_[9];  // rows: X, Y, Z as a x + b y + c
+  double k1_, k2_, p1_, p2_, k3_;
+  double fx_, fy_, cx_, cy_;
+  double fov_r2_;
 };
 
 }  // namespace saferpath

@@ -69,7 +69,8 @@ class TsmMapper final : public TraversabilityMapper {
                "Score of points behind the camera or outside the image: +1, -1, or out_of_view_value");
     s.add_double("out_of_view_value", 1.0, "Score for out_of_view: value").range(-1.0, 1.0);
     s.add_enum("below_view", "bottom_row", {"bottom_row", "out_of_view"},
-               "Points in front of the camera but below the image (the near floor): read the bottom row, which is "
+               "Points in front of the camera but below the image (the near floor, also beside the robot): read the "
+               "clamped bottom row, which is "
                "forced traversable, or follow out_of_view");
     return s;
   }

@@ -14,9 +14,10 @@ namespace saferpath::tsm {
 struct ViewPolicy {
   // Behind the camera, beside or above the image, or outside its field of view.
   double out_of_view_value = 1.0;
-  // In front of the camera and below the bottom edge of the image (the floor between the robot
-  // and the bottom row): true = read the bottom row (clamped, the official behaviour; the TSM
-  // forces those rows free), false = out_of_view_value.
+  // In front of the camera and below the bottom edge of the image — the floor between the
+  // robot and the bottom row, including beside the robot, where the camera cannot see: true =
+  // read the bottom row at the clamped column (the official behaviour; the TSM forces those
+  // rows free), false = out_of_view_value.
   bool below_view_reads_bottom_row = true;
 };
 
@@ -46,9 +47,16 @@ class TsmScoreField final : public ScoreField {
  private:
   // Score of one point; writes d score / d(x, y) to *gradient when it is non-null.
   double evaluate(Point2 point, Point2* gradient) const;
+  // True when a pixel has image data under the policy: inside the image and the field of view,
+  // or (below_view_reads_bottom_row) anywhere below the image's bottom edge.
+  bool readable(const Pixel& pixel, bool in_field_of_view) const;
+  // Bilinear value at a pixel (clamped to the pixel centres); the pixel-space derivatives go to
+  // ds_du/ds_dv when non-null (0 along a clamped axis).
+  double interpolate(double u, double v, double* ds_du, double* ds_dv) const;
 
   cv::Mat score_;
   CameraModel camera_;
+  GroundProjector projector_;
   ViewPolicy policy_;
   std::string description_;
   const float* data_ = nullptr;

@@ -53,6 +53,10 @@ class ScalingObjective {
   // Score look-ups made so far.
   std::int64_t lookups() const { return lookups_; }
 
+  // The tube points of the last evaluate() call: the same points, in the same order, as
+  // append_tube_points() gives for trajectory(w_x, w_y) (computed without trigonometry).
+  const std::vector<Point2>& last_tube_points() const { return points_; }
+
   const ScalingObjectiveSettings& settings() const { return settings_; }
 
  private:
@@ -61,7 +65,11 @@ class ScalingObjective {
   const Trajectory& guidance_;
   const ScoreField& field_;
   ScalingObjectiveSettings settings_;
-  std::vector<Pose2> poses_;
+  std::vector<Point2> reference_heading_;  // unit vectors of the guidance headings
+  std::vector<double> lateral_;            // offsets across the tube
+  std::vector<Point2> positions_;
+  std::vector<Point2> direction_;          // unit heading of each pose of X_opt
+  std::vector<Point2> segment_;            // unit direction of each segment (inherited when degenerate)
   std::vector<Point2> points_;
   std::vector<double> scores_;
   std::int64_t lookups_ = 0;

@@ -53,6 +53,8 @@ class IpoptRefiner final : public Refiner {
     o.SetNumericValue("max_cpu_time", p.get_double("max_cpu_time"));
     o.SetNumericValue("tol", p.get_double("tolerance"));
     o.SetStringValue("mu_strategy", "adaptive");
+    o.SetNumericValue("acceptable_tol", 1e-2);  // the score field is only piecewise smooth
+    o.SetIntegerValue("acceptable_iter", 10);
     if (app_->Initialize("") != Ipopt::Solve_Succeeded)  // "": never read ./ipopt.opt
       throw std::runtime_error("Ipopt failed to initialise");
   }
@@ -78,6 +80,9 @@ class IpoptRefiner final : public Refiner {
       out.cost = stats->FinalObjective();
     }
     const bool converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+    // A limit stopped it: its last iterate counts only if it satisfies every constraint (and,
+    // like any answer, the independent check below).
+    const bool limited = status == Ipopt::Maximum_Iterations_Exceeded || status == Ipopt::Maximum_CpuTime_Exceeded;
     out.message = "ipopt status " + std::to_string(static_cast<int>(status));
     if (nlp->solution().size() != 2 * horizon) {
       previous_.clear();
@@ -86,7 +91,8 @@ class IpoptRefiner final : public Refiner {
     const std::vector<double>& u = nlp->solution();
     Trajectory solved = rollout_trajectory(guidance, u, horizon);
     out.parameters = u;
-    if (converged && solved.is_finite()) {
+    const bool usable = converged || (limited && nlp->max_constraint() <= settings_.threshold);
+    if (usable && solved.is_finite()) {
       const TubeCheck check = check_tube(solved, request.field, settings_.tube.width, settings_.threshold, 0.02, 5,
                                          settings_.tube.first_pose);
       out.evaluations += static_cast<std::int64_t>(check.points);
@@ -94,6 +100,7 @@ class IpoptRefiner final : public Refiner {
         out.trajectory = std::move(solved);
         out.feasible = true;
         out.status = "feasible";
+        if (!converged) out.message += " (iteration or time limit; the last iterate is safe but not optimal)";
       } else {
         out.message += "; failed the independent tube check (max score " + std::to_string(check.max_score) + ")";
       }
@@ -115,13 +122,18 @@ class IpoptRefiner final : public Refiner {
         u[2 * k + 1] = previous_[2 * from + 1];
       }
     } else {
-      double heading = g.poses[0].theta;
+      // Euler unicycle: step k moves along heading theta_k, then turns by w_k dt. To follow
+      // segment k, v_k = |segment k| / dt and w_k turns onto segment k+1 (the last one onto the
+      // final reference heading).
+      std::vector<double> direction(horizon);
       for (std::size_t k = 0; k < horizon; ++k) {
         const double dx = g.poses[k + 1].x - g.poses[k].x, dy = g.poses[k + 1].y - g.poses[k].y;
-        const double target = std::hypot(dx, dy) > 1e-9 ? std::atan2(dy, dx) : heading;
+        direction[k] = std::hypot(dx, dy) > 1e-9 ? std::atan2(dy, dx) : (k ? direction[k - 1] : g.poses[0].theta);
         u[2 * k] = std::hypot(dx, dy) / g.dt;
-        u[2 * k + 1] = wrap_angle(target - heading) / g.dt;
-        heading = target;
+      }
+      for (std::size_t k = 0; k < horizon; ++k) {
+        const double next = k + 1 < horizon ? direction[k + 1] : g.poses[horizon].theta;
+        u[2 * k + 1] = wrap_angle(next - direction[k]) / g.dt;
       }
     }
     for (std::size_t k = 0; k < horizon; ++k) {

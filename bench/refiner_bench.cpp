@@ -1,0 +1,151 @@
+// Refiners on TSM score fields of rendered scenes (floor + boxes, the Go2 camera):
+//  - MP-SVES with the official settings (P=1, m=100, N=10, 6 waypoints; target <= 0.34 ms)
+//    and the paper's (P=4, m=32, N=10, 8 waypoints; target <= 0.5 ms);
+//  - MP-SVES against the Ipopt baseline on the same 200 synthetic cases (target: >= 20x faster
+//    at an equal or higher feasible rate), every "feasible" output re-checked on a dense tube.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "../tests/plugins/tsm_test_support.h"
+#include "saferpath/refiner.h"
+#include "saferpath/traversability_mapper.h"
+#include "saferpath/tube.h"
+
+namespace {
+
+using namespace saferpath;
+
+const std::string kSource = SAFERPATH_SOURCE_DIR;
+
+const PluginRegistry& registry() {
+  static const PluginRegistry* r = [] {
+    auto* reg = new PluginRegistry(Logger(LogLevel::kOff));
+    reg->load_directories({SAFERPATH_BUILD_PLUGIN_DIR});
+    return reg;
+  }();
+  return *r;
+}
+
+RobotDescription go2_robot() {
+  RobotDescription r;
+  r.name = "go2";
+  r.width = 0.4;
+  r.max_linear_velocity = 0.4;
+  r.max_angular_velocity = 1.0;
+  r.camera = test::scene_camera();
+  return r;
+}
+
+struct Case {
+  std::shared_ptr<const ScoreField> field;
+  Trajectory guidance;
+};
+
+// A random scene (1-3 boxes ahead) and a random guidance of `waypoints` poses spaced 0.25 m.
+Case make_case(std::mt19937_64& rng, int waypoints, TraversabilityMapper& tsm) {
+  std::uniform_real_distribution<double> ahead(1.0, 2.2), side(-0.8, 0.8), width(0.2, 0.5), depth(0.2, 0.4),
+      height(0.2, 0.5), turn(-0.3, 0.3);
+  std::uniform_int_distribution<int> boxes(1, 3);
+  test::Scene scene;
+  scene.wall_x = 6.0;
+  for (int b = boxes(rng); b > 0; --b) {
+    const double x = ahead(rng), y = side(rng), w = width(rng);
+    scene.boxes.push_back({x, x + depth(rng), y - w / 2, y + w / 2, height(rng)});
+  }
+  Observation obs;
+  obs.depth = test::render(test::scene_camera(), scene).depth;
+  obs.rgb = cv::Mat(96, 96, CV_8UC3, cv::Scalar(120, 120, 120));
+  Case c;
+  c.field = tsm.map(obs);
+  std::vector<Point2> p{{0, 0}};
+  double heading = 0.0;
+  for (int k = 1; k < waypoints; ++k) {
+    heading += turn(rng);
+    p.push_back({p.back().x + 0.25 * std::cos(heading), p.back().y + 0.25 * std::sin(heading)});
+  }
+  // 0.25 m per waypoint at 0.3 m/s: timing the Go2 (max 0.4 m/s) can follow.
+  c.guidance = Trajectory::from_points(p, 0.25 / 0.3, Frame::kRobot);
+  return c;
+}
+
+std::unique_ptr<TraversabilityMapper> make_tsm(const RobotDescription& robot) {
+  return test::make_plugin<TraversabilityMapper>(registry(), robot, "{plugin: tsm, depth: sim_depth}", 1);
+}
+
+void run_mp_sves(benchmark::State& state, const std::string& yaml, int waypoints) {
+  const RobotDescription robot = go2_robot();
+  auto tsm = make_tsm(robot);
+  auto refiner = test::make_plugin<Refiner>(registry(), robot, yaml, 1);
+  std::mt19937_64 rng(5);
+  std::vector<Case> cases;
+  for (int i = 0; i < 16; ++i) cases.push_back(make_case(rng, waypoints, *tsm));
+  const RobotState s;
+  std::size_t i = 0, feasible = 0, runs = 0;
+  std::int64_t lookups = 0;
+  for (auto _ : state) {
+    const Case& c = cases[i++ % cases.size()];
+    const Refinement r = refiner->refine({c.guidance, *c.field, s});
+    feasible += r.feasible ? 1 : 0;
+    lookups += r.evaluations;
+    ++runs;
+    benchmark::DoNotOptimize(r.cost);
+  }
+  state.counters["feasible_rate"] = static_cast<double>(feasible) / static_cast<double>(runs);
+  state.counters["lookups_per_solve"] = static_cast<double>(lookups) / static_cast<double>(runs);
+}
+
+void BM_MpSvesOfficialSettings(benchmark::State& state) {
+  run_mp_sves(state, "{extends: " + kSource + "/configs/refiners/mp_sves_official.yaml}", 6);
+}
+BENCHMARK(BM_MpSvesOfficialSettings)->Unit(benchmark::kMicrosecond);
+
+void BM_MpSvesPaperSettings(benchmark::State& state) {
+  run_mp_sves(state, "{plugin: mp_sves, particles: 4, samples: 32, iterations: 10}", 8);
+}
+BENCHMARK(BM_MpSvesPaperSettings)->Unit(benchmark::kMicrosecond);
+
+// 200 cases, both refiners, one pass (the counters are the result).
+void BM_MpSvesVersusIpopt200Cases(benchmark::State& state) {
+  const RobotDescription robot = go2_robot();
+  auto tsm = make_tsm(robot);
+  auto sves = test::make_plugin<Refiner>(registry(), robot, "{plugin: mp_sves, warm_start: false}", 1);
+  auto ipopt = test::make_plugin<Refiner>(registry(), robot, "{plugin: ipopt, warm_start: false}", 1);
+  std::mt19937_64 rng(2024);
+  std::vector<Case> cases;
+  for (int i = 0; i < 200; ++i) cases.push_back(make_case(rng, 8, *tsm));
+  const RobotState s;
+  using Clock = std::chrono::steady_clock;
+  for (auto _ : state) {
+    double t_sves = 0, t_ipopt = 0;
+    int f_sves = 0, f_ipopt = 0, recheck_failures = 0;
+    for (const Case& c : cases) {
+      auto t0 = Clock::now();
+      const Refinement a = sves->refine({c.guidance, *c.field, s});
+      auto t1 = Clock::now();
+      const Refinement b = ipopt->refine({c.guidance, *c.field, s});
+      auto t2 = Clock::now();
+      t_sves += std::chrono::duration<double>(t1 - t0).count();
+      t_ipopt += std::chrono::duration<double>(t2 - t1).count();
+      for (const Refinement* r : {&a, &b}) {
+        if (!r->feasible) continue;
+        (r == &a ? f_sves : f_ipopt) += 1;
+        if (!check_tube(r->trajectory, *c.field, robot.width, -0.08).safe) ++recheck_failures;
+      }
+    }
+    if (recheck_failures > 0) state.SkipWithError("a 'feasible' refinement failed the independent tube check");
+    state.counters["mp_sves_feasible_rate"] = f_sves / 200.0;
+    state.counters["ipopt_feasible_rate"] = f_ipopt / 200.0;
+    state.counters["mp_sves_ms_per_case"] = 1e3 * t_sves / 200.0;
+    state.counters["ipopt_ms_per_case"] = 1e3 * t_ipopt / 200.0;
+    state.counters["speedup"] = t_ipopt / t_sves;
+    state.counters["recheck_failures"] = recheck_failures;
+  }
+}
+BENCHMARK(BM_MpSvesVersusIpopt200Cases)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,27 @@
+#pragma once
+// Internal: the first intersection of a 3-D ray with an obstacle extruded from z = 0 to its
+// height.
+
+#include "saferpath/sim/obstacle.h"
+#include "saferpath/sim/ray.h"
+
+namespace saferpath::sim::detail {
+
+// An obstacle's solid with its orientation's cosine and sine precomputed for fast ray tests.
+struct Prism {
+  Point2 centre;
+  double cos_yaw = 1.0, sin_yaw = 0.0;
+  double half_x = 0.0, half_y = 0.0;  // box
+  double radius = 0.0;                // cylinder
+  double height = 0.0;
+  bool cylinder = false;
+
+  static Prism of(const Obstacle& o);
+};
+
+// Intersects origin + t * direction (t >= 0) with the solid `prism`. On a hit
+// writes the entry parameter `t` (0 when the origin is inside) and the outward unit normal
+// at the entry, and returns true.
+bool intersect_prism(const Prism& prism, const Vec3& origin, const Vec3& direction, double& t, Vec3& normal);
+
+}  // namespace saferpath::sim::detail

@@ -1,0 +1,105 @@
+// The `nlopt` and `ipopt` refiners on analytic fields.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analytic_fields.h"
+#include "saferpath/config_validation.h"
+#include "saferpath/plugin_registry.h"
+#include "saferpath/refiner.h"
+#include "saferpath/tube.h"
+
+namespace saferpath {
+namespace {
+
+Trajectory curving_right(int poses = 6) {
+  std::vector<Point2> p;
+  for (int k = 0; k < poses; ++k) p.push_back({0.3 * k, -0.08 * k * k});
+  // dt 1 s: the segments (up to 0.78 m) need at most 0.78 m/s, within the robot's 1 m/s.
+  return Trajectory::from_points(p, 1.0, Frame::kRobot);
+}
+
+class SolverRefiners : public ::testing::TestWithParam<std::string> {
+ protected:
+  static void SetUpTestSuite() {
+    registry_ = new PluginRegistry(Logger(LogLevel::kOff));
+    registry_->load_directories({SAFERPATH_BUILD_PLUGIN_DIR});
+  }
+  static void TearDownTestSuite() { delete registry_; }
+
+  std::unique_ptr<Refiner> make(const std::string& yaml) {
+    DiagnosticList d;
+    const PluginBlock block = ParameterValidator(registry_).validate_plugin(
+        ConfigLoader().load_string(yaml, "t.yaml"), InterfaceKind::kRefiner, "refiner", d);
+    d.throw_if_any();
+    robot_.max_linear_velocity = 1.0;
+    robot_.max_angular_velocity = 2.0;
+    PluginContext ctx;
+    ctx.robot = &robot_;
+    ctx.registry = registry_;
+    ctx.seed = 3;
+    ctx.logger = Logger(LogLevel::kOff);
+    std::unique_ptr<Stage> s = registry_->create(block, ctx);
+    return std::unique_ptr<Refiner>(dynamic_cast<Refiner*>(s.release()));
+  }
+
+  static PluginRegistry* registry_;
+  RobotDescription robot_;
+  RobotState state_;
+};
+PluginRegistry* SolverRefiners::registry_ = nullptr;
+
+TEST_P(SolverRefiners, FeasibleOnTheHalfPlaneCase) {
+  const test::HalfPlaneField field(-0.5, 0.5);
+  const Trajectory guidance = curving_right();
+  ASSERT_FALSE(check_tube(guidance, field, 0.3, -0.08).safe);
+  auto r = make(GetParam());
+  const Refinement out = r->refine({guidance, field, state_});
+  ASSERT_TRUE(out.feasible) << GetParam() << ": " << out.brief_report();
+  EXPECT_TRUE(check_tube(out.trajectory, field, 0.3, -0.08).safe);
+  EXPECT_EQ(out.trajectory.size(), guidance.size());
+  EXPECT_EQ(out.status, "feasible");
+  // It follows the guidance better than standing still would (with lambda_s = 50 the safety
+  // reward pulls it well away from the obstacle, so it is not the nearest feasible path).
+  double error = 0, still = 0;
+  for (std::size_t k = 0; k < guidance.size(); ++k) {
+    error += std::pow(norm(out.trajectory.poses[k].position() - guidance.poses[k].position()), 2);
+    still += std::pow(norm(guidance.poses[k].position()), 2);
+  }
+  EXPECT_LT(error, still) << out.brief_report();
+}
+
+TEST_P(SolverRefiners, BlockedEverywhereIsReportedInfeasible) {
+  const UniformScoreField blocked(1.0);
+  const Trajectory guidance = curving_right();
+  auto r = make(GetParam());
+  const Refinement out = r->refine({guidance, blocked, state_});
+  EXPECT_FALSE(out.feasible) << out.brief_report();
+  EXPECT_EQ(out.status, "infeasible");
+  ASSERT_EQ(out.trajectory.size(), guidance.size());
+  for (std::size_t k = 0; k < guidance.size(); ++k) EXPECT_DOUBLE_EQ(out.trajectory.poses[k].y, guidance.poses[k].y);
+}
+
+TEST_P(SolverRefiners, AlreadySafeGuidanceIsKept) {
+  const UniformScoreField free(-1.0);
+  const Trajectory guidance = curving_right();
+  auto r = make(GetParam());
+  const Refinement out = r->refine({guidance, free, state_});
+  ASSERT_TRUE(out.feasible) << out.brief_report();
+  for (std::size_t k = 0; k < guidance.size(); ++k) {
+    EXPECT_NEAR(out.trajectory.poses[k].x, guidance.poses[k].x, 0.05) << k;
+    EXPECT_NEAR(out.trajectory.poses[k].y, guidance.poses[k].y, 0.05) << k;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Solvers, SolverRefiners,
+                         ::testing::Values("{plugin: nlopt, algorithm: cobyla}", "{plugin: nlopt, algorithm: isres}",
+                                           "{plugin: nlopt, algorithm: direct_l}", "{plugin: ipopt}"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           const std::string& s = info.param;
+                           if (s.find("ipopt") != std::string::npos) return std::string("ipopt");
+                           return s.substr(s.find("algorithm: ") + 11, s.find('}') - s.find("algorithm: ") - 11);
+                         });
+
+}  // namespace
+}  // namespace saferpath
