@@ -67,12 +67,6 @@ double box_box_distance(const Obstacle& first, const Obstacle& second) {
 
 const char* to_string(Layer layer) { return layer == Layer::kPrior ? "prior" : "unseen"; }
 
-Bounds2 Bounds2::united(const Bounds2& other) const {
-  if (empty()) return other;
-  if (other.empty()) return *this;
-  return {{std::min(min.x, other.min.x), std::min(min.y, other.min.y)},
-          {std::max(max.x, other.max.x), std::max(max.y, other.max.y)}};
-}
 
 Obstacle Obstacle::box(Point2 centre, double size_x, double size_y, double yaw, double height, Colour colour,
                        Layer layer) {

@@ -1,5 +1,6 @@
 #include "saferpath/geometry.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace saferpath {
@@ -33,6 +34,13 @@ Point2 Pose2::inverse_transform(Point2 p) const {
   const double c = std::cos(theta), s = std::sin(theta);
   const double dx = p.x - x, dy = p.y - y;
   return {c * dx + s * dy, -s * dx + c * dy};
+}
+
+Bounds2 Bounds2::united(const Bounds2& other) const {
+  if (empty()) return other;
+  if (other.empty()) return *this;
+  return {{std::min(min.x, other.min.x), std::min(min.y, other.min.y)},
+          {std::max(max.x, other.max.x), std::max(max.y, other.max.y)}};
 }
 
 }  // namespace saferpath

@@ -2,6 +2,7 @@
 // interfaces in the core library, so that dynamic_cast works across plugin libraries.
 #include "saferpath/depth_estimator.h"
 #include "saferpath/guidance_source.h"
+#include "saferpath/mission.h"
 #include "saferpath/refiner.h"
 #include "saferpath/safety_supervisor.h"
 #include "saferpath/tracker.h"
@@ -16,6 +17,7 @@ TraversabilityMapper::~TraversabilityMapper() = default;
 Refiner::~Refiner() = default;
 SafetySupervisor::~SafetySupervisor() = default;
 Tracker::~Tracker() = default;
+PriorMap::~PriorMap() = default;
 
 const char* to_string(InterfaceKind kind) {
   switch (kind) {

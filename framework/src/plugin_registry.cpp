@@ -240,6 +240,7 @@ std::unique_ptr<Stage> PluginContext::create_stage(const PluginBlock& block, con
   sub.logger = logger.child(child);
   sub.seed = derive_seed(seed, child);
   sub.registry = registry;
+  sub.mission = mission;
   return registry->create(block, sub);
 }
 

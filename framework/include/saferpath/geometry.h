@@ -45,6 +45,17 @@ struct Pose2 {
   Point2 inverse_transform(Point2 p) const;
 };
 
+// An axis-aligned rectangle, metres. Empty when min > max.
+struct Bounds2 {
+  Point2 min{1.0, 1.0};
+  Point2 max{-1.0, -1.0};
+
+  bool empty() const { return min.x > max.x || min.y > max.y; }
+  bool contains(Point2 p) const { return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y; }
+  // The smallest rectangle containing this one and `other`.
+  Bounds2 united(const Bounds2& other) const;
+};
+
 inline bool is_finite(const Pose2& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta);
 }

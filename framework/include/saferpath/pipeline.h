@@ -10,6 +10,7 @@
 #include "saferpath/depth_estimator.h"
 #include "saferpath/guidance_source.h"
 #include "saferpath/logger.h"
+#include "saferpath/mission.h"
 #include "saferpath/observation.h"
 #include "saferpath/parameters.h"
 #include "saferpath/refiner.h"
@@ -54,9 +55,10 @@ struct ControlReport {
 class Pipeline {
  public:
   // Builds every stage from a validated `pipeline:` section. Throws PluginError/ConfigError.
-  // `seed` is the run seed; each stage gets derive_seed(seed, "<key_path>").
-  Pipeline(const Parameters& pipeline_section, RobotDescription robot,
-           const PluginRegistry& registry, Logger logger, std::uint64_t seed);
+  // `seed` is the run seed; each stage gets derive_seed(seed, "<key_path>"). `mission` (start,
+  // goal, prior map) is handed to every stage's PluginContext; it may be null.
+  Pipeline(const Parameters& pipeline_section, RobotDescription robot, const PluginRegistry& registry, Logger logger,
+           std::uint64_t seed, std::shared_ptr<const MissionContext> mission = nullptr);
   ~Pipeline();
 
   // Runs the frame-rate stages on `observation` and updates the latest decision.
@@ -82,6 +84,7 @@ class Pipeline {
   Command clamp(const Command& command) const;
 
   std::unique_ptr<const RobotDescription> robot_;  // outlives the stages below
+  std::shared_ptr<const MissionContext> mission_;  // idem
   Logger logger_;
   std::unique_ptr<GuidanceSource> guidance_;
   std::unique_ptr<TraversabilityMapper> mapper_;

@@ -8,6 +8,7 @@
 
 #include "saferpath/interface_kind.h"
 #include "saferpath/logger.h"
+#include "saferpath/mission.h"
 #include "saferpath/parameters.h"
 #include "saferpath/robot_description.h"
 
@@ -23,6 +24,7 @@ struct PluginContext {
   std::uint64_t seed = 0;                      // this instance's own seed (see derive_seed)
   const PluginRegistry* registry = nullptr;    // for sub-plugins; never null in a factory
   std::string instance;                        // key path of the block, e.g. "pipeline.mapper"
+  const MissionContext* mission = nullptr;     // the run's task (start, goal, prior map); may be null
 
   // Creates the sub-plugin selected by `block` (a kPlugin parameter of this plugin), named
   // "<instance>.<child>", with its own derived seed and logger. Throws PluginError.

@@ -39,16 +39,6 @@ struct Colour {
   std::uint8_t r = 128, g = 128, b = 128;
 };
 
-// An axis-aligned rectangle in the world plane, metres. Empty when min > max.
-struct Bounds2 {
-  Point2 min{1.0, 1.0};
-  Point2 max{-1.0, -1.0};
-
-  bool empty() const { return min.x > max.x || min.y > max.y; }
-  // The smallest rectangle containing this one and `other`.
-  Bounds2 united(const Bounds2& other) const;
-};
-
 // One obstacle: a box (rectangle of any yaw) or a cylinder (disc), extruded from the floor
 // (z = 0) up to `height`. A plain value; thread-safe to share read-only.
 struct Obstacle {
