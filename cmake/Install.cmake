@@ -4,7 +4,7 @@ include(CMakePackageConfigHelpers)
 
 set(SAFERPATH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/saferpath)
 
-install(TARGETS saferpath_core saferpath_sim EXPORT saferpathTargets
+install(TARGETS saferpath_core saferpath_sim saferpath_experiment EXPORT saferpathTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY framework/include/saferpath DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}

@@ -40,5 +40,6 @@ target_link_libraries(saferpath_core
   PRIVATE opencv_imgproc opencv_calib3d yaml-cpp ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:saferpath_warnings>)
 target_compile_features(saferpath_core PUBLIC cxx_std_17)
 
-add_subdirectory(cli)
 add_subdirectory(sim)
+add_subdirectory(experiment)
+add_subdirectory(cli)

@@ -82,3 +82,8 @@ saferpath_add_test(sim_tests LABELS core SOURCES sim/world_test.cpp sim/camera_r
 # Refiners: the NLopt and Ipopt solvers of the same safety problem.
 saferpath_add_test(solver_refiner_tests LABELS core SOURCES plugins/solver_refiners_test.cpp)
 add_dependencies(solver_refiner_tests saferpath_refiner_nlopt saferpath_refiner_ipopt)
+
+# The experiment runner (closed-loop trials in the simulator, results folders).
+saferpath_add_test(experiment_tests LABELS core SOURCES experiment/runner_test.cpp LINK saferpath::experiment)
+add_dependencies(experiment_tests saferpath_guidance_fixed saferpath_mapper_tsm saferpath_depth_sim_depth
+                 saferpath_refiner_mp_sves saferpath_supervisor_emergency_indicator saferpath_tracker_mpc saferpath_tracker_pd)

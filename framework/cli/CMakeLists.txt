@@ -4,7 +4,8 @@ add_executable(saferpath
   plugin_commands.cpp
   config_commands.cpp
   dry_run.cpp
+  run_command.cpp
   schema_tables.cpp)
-target_link_libraries(saferpath PRIVATE saferpath::core saferpath_warnings)
+target_link_libraries(saferpath PRIVATE saferpath::core saferpath::experiment saferpath_warnings)
 set_target_properties(saferpath PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS saferpath RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -12,5 +12,6 @@ int config_reference(const Arguments& args);
 int validate(const Arguments& args);
 int config_dump(const Arguments& args);
 int dry_run(const Arguments& args);
+int run(const Arguments& args);
 
 }  // namespace saferpath::cli

@@ -23,6 +23,8 @@ commands:
   config reference                  print the configuration reference (docs/configuration.md)
   dry-run FILE [--frames N] [--frame-rate HZ] [--control-rate HZ] [--set k=v ...]
                                     run a pipeline over synthetic frames with a kinematic robot
+  run EXPERIMENT [--trials N] [--jobs J] [--out DIR] [--resume] [--quiet] [--set k=v ...]
+                                    run an experiment in the simulator; print its table
   --version                         print the version
   --help                            print this help
 
@@ -54,6 +56,8 @@ int run(const std::vector<std::string>& words) {
   if (command == "config" && sub == "dump") return config_dump(parse_arguments(rest(2), {"--set"}, {}));
   if (command == "config" && sub == "reference") return config_reference(parse_arguments(rest(2), {}, {}));
   if (command == "validate") return validate(parse_arguments(rest(1), {"--set"}, {}));
+  if (command == "run")
+    return saferpath::cli::run(parse_arguments(rest(1), {"--set", "--trials", "--jobs", "--out"}, {"--resume", "--quiet"}));
   if (command == "dry-run")
     return dry_run(parse_arguments(rest(1), {"--set", "--frames", "--frame-rate", "--control-rate"}, {}));
   throw UsageError("unknown command '" + command + (sub.empty() ? "" : " " + sub) + "'");

@@ -85,6 +85,9 @@ const FrameReport& Pipeline::on_frame(const Observation& observation) {
   const Pose2 capture = observation.state.pose;
   const auto finish = [&]() -> const FrameReport& {
     if (r.decision.action == Decision::Action::kTrack) r.decision.trajectory = r.decision.trajectory.to_odom();
+    if (logger_.enabled(LogLevel::kDebug))
+      logger_.debug("frame ", r.sequence, " t=", observation.time, ": ", to_string(r.decision.action), " (",
+                    r.decision.reason, "); refinement ", r.refinement.status.empty() ? "-" : r.refinement.brief_report());
     decision_ = r.decision;
     decision_time_ = observation.time;
     has_decision_ = true;

@@ -85,11 +85,14 @@ TEST_F(Emergency, ReleasesOnlyAfterConsecutiveFeasibleAndNeverReusesStaleData) {
   const test::HalfPlaneField right_blocked(0.1, 0.3);
   auto s = make("{plugin: emergency_indicator, release_after: 2}");
   EXPECT_EQ(step(*s, refinement(false, 1.0), right_blocked, 0.0).action, Decision::Action::kRotate);
-  const Decision hold_direction = step(*s, refinement(true, 2.0), UniformScoreField(1.0), 0.2);
-  EXPECT_EQ(hold_direction.action, Decision::Action::kRotate);  // 1 of 2
-  EXPECT_GT(hold_direction.omega, 0.0);                         // keeps the chosen direction
-  EXPECT_EQ(step(*s, refinement(false, 3.0), right_blocked, 0.4).action, Decision::Action::kRotate);  // streak reset
-  EXPECT_EQ(step(*s, refinement(true, 4.0), right_blocked, 0.6).action, Decision::Action::kRotate);   // 1 of 2
+  const Decision confirm = step(*s, refinement(true, 2.0), UniformScoreField(1.0), 0.2);
+  EXPECT_EQ(confirm.action, Decision::Action::kStop);  // 1 of 2: hold this heading to confirm
+  EXPECT_TRUE(confirm.emergency);
+  EXPECT_NE(confirm.reason.find("confirming"), std::string::npos);
+  const Decision resumed = step(*s, refinement(false, 3.0), right_blocked, 0.2);  // streak reset
+  EXPECT_EQ(resumed.action, Decision::Action::kRotate);
+  EXPECT_GT(resumed.omega, 0.0);  // the same direction as before
+  EXPECT_EQ(step(*s, refinement(true, 4.0), right_blocked, 0.4).action, Decision::Action::kStop);  // 1 of 2
   const Decision released = step(*s, refinement(true, 5.0), right_blocked, 0.8);                      // 2 of 2
   ASSERT_EQ(released.action, Decision::Action::kTrack);
   EXPECT_DOUBLE_EQ(released.trajectory.poses.back().y, 5.0);  // this frame's trajectory, nothing older

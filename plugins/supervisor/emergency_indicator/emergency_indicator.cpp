@@ -3,9 +3,11 @@
 // While refinements are feasible it tracks them. When one is not (or its trajectory is empty
 // or non-finite), it stops (v = 0) and rotates in place at `rotation_rate` toward the side
 // with more free space in a near-field region of the current score field, holding that
-// direction. It releases only after `release_after` consecutive feasible refinements — each
-// computed on a fresh frame; nothing from before the rotation is ever re-used (the official
-// controller re-queues the pre-rotation data). After `max_rotation` radians of measured
+// direction. When a feasible refinement appears it stops turning and holds the heading while the
+// following frames confirm it; it releases only after `release_after` consecutive feasible
+// refinements — each computed on a fresh frame; nothing from before the rotation is ever
+// re-used (the official controller re-queues the pre-rotation data). An infeasible frame while
+// confirming resumes the rotation in the same direction. After `max_rotation` radians of measured
 // rotation without release it reports "stuck" and stops (or keeps turning, see stop_when_stuck).
 #include <cmath>
 #include <sstream>
@@ -70,6 +72,14 @@ class EmergencyIndicator final : public SafetySupervisor {
       return Decision::track(r.trajectory, "released: " + std::to_string(streak_) + " feasible refinements in a row");
     }
     std::ostringstream why;
+    if (streak_ > 0) {
+      // A safe trajectory appeared: hold this heading (v = 0, omega = 0) while the next frames
+      // confirm it, instead of turning past it.
+      why << "confirming a safe trajectory (" << streak_ << "/" << release_after_ << " feasible)";
+      Decision d = Decision::stop(why.str());
+      d.emergency = true;
+      return d;
+    }
     if (rotated_ >= max_rotation_) {
       why << "stuck: rotated " << rotated_ << " rad without a safe trajectory";
       if (stop_when_stuck_) {

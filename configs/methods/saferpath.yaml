@@ -1,0 +1,11 @@
+# The SaferPath method: TSM (ground-truth depth as relative inverse depth) + MP-SVES +
+# Emergency Indicator + MPC, on whatever guidance the experiment gives it (`guidance:` is
+# set by the experiment). Extend it and override one stage for an ablation.
+pipeline:
+  # A fixed pixel scale instead of the official per-frame maximum: in corridors the large
+  # obstacle and sky regions set that maximum and squash every free-space score toward 0, so a
+  # fixed threshold would mean a different clearance in every frame (docs/algorithms.md).
+  mapper: {plugin: tsm, depth: sim_depth, normalisation: fixed_scale, distance_scale: 20}
+  refiner: {plugin: mp_sves, particles: 4, samples: 32, iterations: 10, threshold: -0.08}
+  supervisor: emergency_indicator
+  tracker: {plugin: mpc, horizon: 10, dt: 0.1}

@@ -1,0 +1,33 @@
+// saferpath run EXPERIMENT.yaml: runs an experiment in the simulator and prints its table.
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "commands.h"
+#include "exit_codes.h"
+#include "saferpath/experiment/runner.h"
+
+namespace saferpath::cli {
+
+int run(const Arguments& args) {
+  if (args.positional.size() != 1) throw UsageError("run takes one EXPERIMENT file");
+  PluginRegistry registry(Logger(LogLevel::kError));
+  const experiment::ExperimentDocument doc =
+      experiment::load_experiment(args.positional[0], args.values("--set"), registry);
+  experiment::RunOptions options;
+  options.jobs = static_cast<int>(args.integer("--jobs", 1, 1, 256));
+  if (args.has("--trials")) options.trials = static_cast<int>(args.integer("--trials", 1, 1, 1000000));
+  options.out_dir = args.value("--out", (std::filesystem::path("results") / doc.spec.name).string());
+  options.resume = args.has("--resume");
+  options.quiet = args.has("--quiet");
+  options.progress_bar = isatty(STDERR_FILENO) != 0;
+  for (const LibraryInfo& l : registry.libraries()) options.plugin_libraries.push_back(l.path);
+  const experiment::RunResult r = experiment::run_experiment(doc, registry, options, std::cerr);
+  std::cout << experiment::summary_markdown(doc.spec, r.summaries) << "\n"
+            << "results: " << options.out_dir << " (" << r.trials_run << " trials run, " << r.trials_resumed
+            << " resumed)\n";
+  return kExitOk;
+}
+
+}  // namespace saferpath::cli

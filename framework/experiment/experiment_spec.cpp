@@ -1,0 +1,105 @@
+#include "saferpath/experiment/experiment_spec.h"
+
+#include <cmath>
+
+#include "saferpath/config_schemas.h"
+#include "saferpath/config_validation.h"
+#include "saferpath/pipeline_document.h"
+#include "saferpath/sim/world_schema.h"
+
+namespace saferpath::experiment {
+
+ParameterSchema experiment_schema() {
+  ParameterSchema mission;
+  mission.add_doubles("start", {0.0, 0.0, 0.0}, "Start pose [x, y, theta] in the world").length(3, 3);
+  mission.add_doubles("goal", {}, "Goal position [x, y] (required for success: goal)").optional().length(2, 2);
+  mission.add_double("goal_tolerance", 0.3, "Success radius around the goal").unit("m").greater_than(0);
+  mission.add_enum("success", "goal", {"goal", "leave_region"},
+                   "goal: reach the goal; leave_region: leave `region` (exploration)");
+  mission.add_doubles("region", {}, "Region [x_min, y_min, x_max, y_max] for success: leave_region")
+      .optional()
+      .length(4, 4);
+
+  ParameterSchema timing;
+  timing.add_double("frame_rate", 2.0, "Camera frames per second (official RATE = 2)").unit("Hz").greater_than(0);
+  timing.add_double("control_rate", 10.0, "Tracker ticks per second").unit("Hz").greater_than(0);
+  timing.add_double("physics_rate", 100.0, "Simulation steps per second").unit("Hz").greater_than(0);
+
+  ParameterSchema method;
+  method.add_string("label", "", "Name shown in tables (default: the method's key)");
+  method.add_section("pipeline", pipeline_schema(), "The method's pipeline").required();
+  method.add_section("latency", sim::latency_schema(), "When the method's commands take effect");
+
+  ParameterSchema s;
+  s.add_string("name", "", "Experiment name (results folder and table titles)").required();
+  s.add_string("description", "", "What the experiment reproduces");
+  s.add_strings("plugin_paths", {}, "Extra folders searched for plugin libraries (relative to this file)");
+  s.add_int("seed", 0, "Experiment seed; trial i uses derive_seed(seed, \"trial/i\")").at_least(0);
+  s.add_int("trials", 50, "Trials per method (paired: trial i is the same world for every method)").range(1, 100000);
+  s.add_double("time_limit", 60.0, "Simulated time per trial").unit("s").greater_than(0);
+  s.add_enum("log_level", "warn", {"debug", "info", "warn", "error", "off"}, "Least severe message logged");
+  s.add_string("guidance_note", "", "Which guidance produced the results; printed under every table").required();
+  s.add_section("timing", timing, "Rates of the camera, the tracker and the physics");
+  s.add_section("robot", robot_schema(), "The robot (usually `extends: ../../robots/NAME.yaml`)").required();
+  s.add_section("scene", sim::world_schema(), "The world (usually `extends: ../../scenes/NAME.yaml`)").required();
+  s.add_section("mission", mission, "Start, goal and the success rule");
+  s.add_section_map("methods", method, "The methods compared, by name").required();
+  return s;
+}
+
+ExperimentDocument load_experiment(const std::string& path, const std::vector<std::string>& overrides,
+                                   PluginRegistry& registry) {
+  ExperimentDocument doc;
+  doc.path = path;
+  doc.tree = ConfigLoader().load_file(path);
+  ConfigLoader::apply_overrides(doc.tree, overrides);
+  registry.load_directories(PluginRegistry::search_path(plugin_paths_of(doc.tree)));
+  doc.parameters = ParameterValidator(&registry).validate_or_throw(doc.tree, experiment_schema());
+  const Parameters& p = doc.parameters;
+  ExperimentSpec& s = doc.spec;
+  s.name = p.get_string("name");
+  s.description = p.get_string("description");
+  s.seed = static_cast<std::uint64_t>(p.get_int("seed"));
+  s.trials = static_cast<int>(p.get_int("trials"));
+  s.time_limit = p.get_double("time_limit");
+  s.guidance_note = p.get_string("guidance_note");
+  const Parameters& timing = p.get_section("timing");
+  s.frame_rate = timing.get_double("frame_rate");
+  s.control_rate = timing.get_double("control_rate");
+  s.physics_rate = timing.get_double("physics_rate");
+  if (s.control_rate < s.frame_rate) timing.fail("control_rate", "must be >= frame_rate");
+  if (s.physics_rate < s.control_rate) timing.fail("physics_rate", "must be >= control_rate");
+  s.robot = RobotDescription::from_parameters(p.get_section("robot"));
+  s.scene = p.get_section("scene");
+
+  const Parameters& m = p.get_section("mission");
+  const std::vector<double>& start = m.get_doubles("start");
+  s.start = {start[0], start[1], start[2]};
+  s.goal_tolerance = m.get_double("goal_tolerance");
+  s.success = m.get_enum("success") == "goal" ? SuccessRule::kReachGoal : SuccessRule::kLeaveRegion;
+  if (m.has("goal")) {
+    s.has_goal = true;
+    s.goal = {m.get_doubles("goal")[0], m.get_doubles("goal")[1]};
+  }
+  if (s.success == SuccessRule::kReachGoal && !s.has_goal) m.fail("goal", "is required when success is goal");
+  if (s.success == SuccessRule::kLeaveRegion) {
+    if (!m.has("region")) m.fail("region", "is required when success is leave_region");
+    const std::vector<double>& r = m.get_doubles("region");
+    if (!(r[0] < r[2] && r[1] < r[3])) m.fail("region", "must be [x_min, y_min, x_max, y_max] with min < max");
+    s.region = {{r[0], r[1]}, {r[2], r[3]}};
+  }
+
+  for (const auto& [name, method] : p.get_section_map("methods")) {
+    MethodSpec ms;
+    ms.name = name;
+    ms.label = method.get_string("label").empty() ? name : method.get_string("label");
+    ms.pipeline = method.get_section("pipeline");
+    ms.latency = sim::LatencyModel::from_parameters(method.get_section("latency"));
+    s.methods.push_back(std::move(ms));
+  }
+  if (s.methods.empty()) p.fail("methods", "must name at least one method");
+  doc.log_level = parse_log_level(p.get_enum("log_level"));
+  return doc;
+}
+
+}  // namespace saferpath::experiment

@@ -1,0 +1,185 @@
+#include "saferpath/experiment/runner.h"
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <ostream>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "saferpath/config_validation.h"
+#include "saferpath/experiment/records.h"
+#include "saferpath/version.h"
+
+namespace saferpath::experiment {
+namespace fs = std::filesystem;
+namespace {
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_file(const fs::path& p, const std::string& text) {
+  const fs::path tmp = p.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, p);  // atomic: a killed run never leaves a half-written summary
+}
+
+struct Task {
+  int trial;
+  std::size_t method;
+};
+
+}  // namespace
+
+RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& registry, const RunOptions& options,
+                         std::ostream& progress) {
+  ExperimentSpec spec = doc.spec;
+  if (options.trials) spec.trials = *options.trials;
+  const fs::path out(options.out_dir);
+  fs::create_directories(out);
+  const fs::path trials_path = out / "trials.jsonl", timings_path = out / "timings.jsonl";
+  const std::string config = to_yaml(to_config_node(doc.parameters));
+
+  // Resume only into a folder of the same configuration.
+  std::vector<TrialRecord> records;
+  std::vector<TrialTimings> timings;
+  if (fs::exists(trials_path) && fs::file_size(trials_path) > 0) {
+    if (!options.resume)
+      throw std::runtime_error(out.string() + " already holds results; use --resume to finish them or another --out");
+    if (read_file(out / "config.yaml") != config)
+      throw std::runtime_error("cannot resume: " + (out / "config.yaml").string() +
+                               " differs from this experiment's resolved configuration");
+    records = read_trial_records(trials_path.string());
+    timings = read_trial_timings(timings_path.string());
+    // Drop whatever a killed run left half-written: rewrite both files with the complete records.
+    std::string trial_lines, timing_lines;
+    for (const TrialRecord& r : records) trial_lines += to_json_line(r) + "\n";
+    for (const TrialTimings& t : timings) timing_lines += to_json_line(t) + "\n";
+    write_file(trials_path, trial_lines);
+    write_file(timings_path, timing_lines);
+  }
+  write_file(out / "config.yaml", config);
+
+  std::set<std::pair<std::string, int>> done;
+  for (const TrialRecord& r : records) done.insert({r.method, r.trial});
+  std::vector<Task> tasks;
+  for (int t = 0; t < spec.trials; ++t)
+    for (std::size_t m = 0; m < spec.methods.size(); ++m)
+      if (!done.count({spec.methods[m].name, t})) tasks.push_back({t, m});
+
+  RunResult result;
+  result.trials_resumed = static_cast<int>(records.size());
+  JsonlAppender trial_file(trials_path.string()), timing_file(timings_path.string());
+  Logger logger(doc.log_level);
+
+  std::mutex mutex;
+  std::vector<std::optional<TrialResult>> finished(tasks.size());
+  std::size_t written = 0;
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::map<std::string, std::pair<int, int>> tally;  // method -> (successes, trials) so far
+  for (const TrialRecord& r : records) {
+    tally[r.method].first += r.success ? 1 : 0;
+    tally[r.method].second += 1;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  auto last_report = start;
+
+  const auto report = [&](bool final_line) {
+    if (options.quiet) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double fraction = tasks.empty() ? 1.0 : static_cast<double>(written) / tasks.size();
+    const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0.0;
+    std::ostringstream line;
+    line << "[" << written << "/" << tasks.size() << "] " << static_cast<int>(elapsed) << " s, ETA "
+         << static_cast<int>(eta) << " s;";
+    for (const MethodSpec& m : spec.methods) {
+      const auto& [s, n] = tally[m.name];
+      line << " " << m.label << " " << (n ? 100 * s / n : 0) << "% (" << n << ")";
+    }
+    if (options.progress_bar) {
+      progress << "\r" << line.str() << (final_line ? "\n" : "") << std::flush;
+    } else {
+      progress << line.str() << "\n" << std::flush;
+    }
+  };
+
+  const auto worker = [&] {
+    while (true) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= tasks.size()) return;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (failure) return;
+      }
+      try {
+        TrialResult r = run_trial(spec, tasks[i].method, tasks[i].trial, registry, logger);
+        std::lock_guard<std::mutex> lock(mutex);
+        finished[i] = std::move(r);
+        // Write the finished prefix in task order: the files do not depend on the job count.
+        while (written < tasks.size() && finished[written]) {
+          const TrialResult& w = *finished[written];
+          trial_file.append(to_json_line(w.record));
+          timing_file.append(to_json_line(w.timings));
+          tally[w.record.method].first += w.record.success ? 1 : 0;
+          tally[w.record.method].second += 1;
+          records.push_back(w.record);
+          timings.push_back(w.timings);
+          finished[written].reset();
+          ++written;
+          ++result.trials_run;
+        }
+        const auto now = std::chrono::steady_clock::now();
+        if (options.progress_bar || now - last_report > std::chrono::seconds(5) || written == tasks.size()) {
+          report(written == tasks.size());
+          last_report = now;
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        return;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  const int jobs = std::max(1, options.jobs);
+  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+
+  result.summaries = summarize(spec, records, timings);
+  write_file(out / "summary.csv", summary_csv(result.summaries));
+  write_file(out / "summary.md", summary_markdown(spec, result.summaries));
+
+  nlohmann::json manifest = {{"saferpath_version", SAFERPATH_VERSION_STRING},
+                             {"git_revision", SAFERPATH_GIT_REVISION},
+                             {"experiment", spec.name},
+                             {"experiment_file", doc.path},
+                             {"seed", spec.seed},
+                             {"trials", spec.trials},
+                             {"trial_seeds", nlohmann::json::array()},
+                             {"plugin_libraries", options.plugin_libraries},
+                             {"jobs", jobs},
+                             {"host_threads", std::thread::hardware_concurrency()}};
+  for (int t = 0; t < spec.trials; ++t) manifest["trial_seeds"].push_back(trial_seed(spec.seed, t));
+  write_file(out / "manifest.json", manifest.dump(2) + "\n");
+  return result;
+}
+
+}  // namespace saferpath::experiment

@@ -1,0 +1,127 @@
+#include "saferpath/experiment/trial.h"
+
+#include <cmath>
+
+#include "saferpath/pipeline.h"
+#include "saferpath/random.h"
+#include "saferpath/sim/camera_renderer.h"
+#include "saferpath/sim/latency.h"
+#include "saferpath/sim/sim_robot.h"
+#include "saferpath/sim/world.h"
+#include "saferpath/sim/world_prior_map.h"
+
+namespace saferpath::experiment {
+
+std::uint64_t trial_seed(std::uint64_t experiment_seed, int index) {
+  return derive_seed(experiment_seed, "trial/" + std::to_string(index));
+}
+
+namespace {
+
+bool succeeded(const ExperimentSpec& spec, Point2 p) {
+  if (spec.success == SuccessRule::kReachGoal) return norm(p - spec.goal) <= spec.goal_tolerance;
+  return !spec.region.contains(p);
+}
+
+}  // namespace
+
+TrialResult run_trial(const ExperimentSpec& spec, std::size_t method_index, int index,
+                      const PluginRegistry& registry, const Logger& logger) {
+  const MethodSpec& method = spec.methods.at(method_index);
+  const std::uint64_t seed = trial_seed(spec.seed, index);
+  // Paired trials: the world depends on the trial only, never on the method.
+  const sim::World world = sim::World::from_parameters(spec.scene, seed);
+
+  auto mission = std::make_shared<MissionContext>();
+  mission->start = spec.start;
+  if (spec.has_goal) mission->goal = spec.goal;
+  mission->goal_tolerance = spec.goal_tolerance;
+  mission->prior = std::make_shared<sim::WorldPriorMap>(world);
+  Pipeline pipeline(method.pipeline, spec.robot, registry, logger.child(method.name), seed, mission);
+
+  RobotState start;
+  start.pose = spec.start;
+  sim::SimRobotOptions options;
+  options.physics_step = 1.0 / spec.physics_rate;
+  sim::SimRobot robot(world, spec.robot, start, options);
+  const sim::CameraRenderer renderer(spec.robot.camera);
+  sim::RenderedFrame frame;
+  sim::CommandQueue queue(method.latency);
+
+  TrialResult result;
+  TrialRecord& r = result.record;
+  r.method = method.name;
+  r.trial = index;
+  r.seed = seed;
+  r.outcome = "timeout";
+  const double dt = options.physics_step;
+  const long steps = static_cast<long>(std::ceil(spec.time_limit / dt));
+  const double frame_period = 1.0 / spec.frame_rate, control_period = 1.0 / spec.control_rate;
+  double next_frame = 0.0, next_control = 0.0, last_frame_compute = 0.0;
+  bool in_emergency = false;
+  std::uint64_t sequence = 0;
+  for (long step = 0; step <= steps; ++step) {
+    const double t = step * dt;
+    const RobotState& state = robot.state();
+    if (succeeded(spec, state.pose.position())) {
+      r.success = true;
+      r.outcome = spec.success == SuccessRule::kReachGoal ? "goal reached" : "left region";
+      r.time = t;
+      break;
+    }
+    if (step == steps) {
+      r.time = t;
+      break;
+    }
+    double compute = 0.0;
+    if (t + 1e-9 >= next_frame) {
+      frame = renderer.render(world, state.pose);  // fresh buffers: a stage may keep the frame
+      Observation obs;
+      obs.sequence = sequence++;
+      obs.time = t;
+      obs.rgb = frame.rgb;
+      obs.depth = frame.depth;
+      obs.state = state;
+      obs.state.time = t;
+      const FrameReport& f = pipeline.on_frame(obs);
+      ++r.frames;
+      r.failed_frames += f.stage_failed ? 1 : 0;
+      const bool emergency = f.decision.emergency || f.decision.action == Decision::Action::kRotate;
+      if (emergency && !in_emergency) ++r.emergency_activations;
+      in_emergency = emergency;
+      for (double s : f.seconds) compute += s;
+      last_frame_compute = compute;
+      r.path.push_back(state.pose.position());
+      next_frame += frame_period;
+    }
+    if (t + 1e-9 >= next_control) {
+      RobotState now = state;
+      now.time = t;
+      const ControlReport c = pipeline.on_control(now);
+      // The plan behind this command cost the frame's compute time (measured-latency model).
+      queue.push(c.command, t, compute > 0.0 ? compute + c.seconds : last_frame_compute + c.seconds);
+      next_control += control_period;
+    }
+    robot.step(queue.active(t));
+  }
+  r.path.push_back(robot.state().pose.position());
+  r.final_pose = robot.state().pose;
+  r.path_length = robot.path_length();
+  r.collisions = robot.collision_count();
+  r.min_clearance = robot.min_clearance();
+  for (const sim::CollisionEvent& e : robot.collisions()) r.collision_points.push_back(e.pose.position());
+
+  TrialTimings& timings = result.timings;
+  timings.method = method.name;
+  timings.trial = index;
+  for (std::size_t s = 0; s < kPipelineStageCount; ++s) {
+    const auto stage = static_cast<PipelineStage>(s);
+    timings.count[s] = pipeline.timings().count(stage);
+    timings.p50[s] = pipeline.timings().quantile(stage, 0.5);
+    timings.p99[s] = pipeline.timings().quantile(stage, 0.99);
+    timings.max[s] = pipeline.timings().quantile(stage, 1.0);
+  }
+  return result;
+}
+
+}  // namespace saferpath::experiment

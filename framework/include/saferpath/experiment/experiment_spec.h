@@ -1,0 +1,68 @@
+#pragma once
+// An experiment file: a scene, a robot, a mission, and methods (pipelines) compared on the
+// same seeded trials.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "saferpath/config_node.h"
+#include "saferpath/parameters.h"
+#include "saferpath/plugin_registry.h"
+#include "saferpath/robot_description.h"
+#include "saferpath/sim/latency.h"
+
+namespace saferpath::experiment {
+
+// How a trial succeeds.
+enum class SuccessRule {
+  kReachGoal,    // the robot's centre within goal_tolerance of the goal
+  kLeaveRegion,  // the robot's centre outside `region` (exploration: leave the obstacle field)
+};
+
+struct MethodSpec {
+  std::string name;          // key in `methods:`
+  std::string label;         // shown in tables (defaults to the name)
+  Parameters pipeline;       // validated `pipeline:` section
+  sim::LatencyModel latency; // when its commands take effect
+};
+
+struct ExperimentSpec {
+  std::string name;
+  std::string description;
+  std::uint64_t seed = 0;
+  int trials = 1;
+  double time_limit = 60.0;     // seconds of simulated time per trial
+  double frame_rate = 2.0;      // camera frames per second (the official RATE)
+  double control_rate = 10.0;   // tracker ticks per second
+  double physics_rate = 100.0;  // simulation steps per second
+  Pose2 start;
+  bool has_goal = false;
+  Point2 goal;
+  double goal_tolerance = 0.3;
+  SuccessRule success = SuccessRule::kReachGoal;
+  Bounds2 region;               // kLeaveRegion
+  RobotDescription robot;
+  Parameters scene;             // validated world section (sim::world_schema())
+  std::vector<MethodSpec> methods;
+  std::string guidance_note;    // which guidance produced the results (printed with every table)
+};
+
+// The schema of an experiment file.
+ParameterSchema experiment_schema();
+
+// A loaded experiment: the resolved tree (for the results folder) and the spec.
+struct ExperimentDocument {
+  std::string path;
+  ConfigNode tree;
+  Parameters parameters;
+  ExperimentSpec spec;
+  LogLevel log_level = LogLevel::kWarn;
+};
+
+// Loads `path`, applies `overrides`, loads the plugins of its search path into `registry`, and
+// validates everything (scene, robot, every method's pipeline). Throws ConfigError.
+ExperimentDocument load_experiment(const std::string& path, const std::vector<std::string>& overrides,
+                                   PluginRegistry& registry);
+
+}  // namespace saferpath::experiment

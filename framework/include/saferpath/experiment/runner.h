@@ -1,0 +1,40 @@
+#pragma once
+// Runs an experiment's trials (in parallel, results independent of the job count) into a
+// results folder, resumable.
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "saferpath/experiment/experiment_spec.h"
+#include "saferpath/experiment/summary.h"
+
+namespace saferpath::experiment {
+
+struct RunOptions {
+  std::string out_dir;              // results folder (created)
+  int jobs = 1;                     // worker threads, >= 1
+  bool resume = false;              // keep the trials already in out_dir, run the rest
+  bool quiet = false;               // no progress output
+  bool progress_bar = false;        // a live bar (on a terminal) instead of periodic lines
+  std::optional<int> trials;        // override the experiment's trial count
+  std::vector<std::string> plugin_libraries;  // for the manifest
+};
+
+struct RunResult {
+  std::vector<MethodSummary> summaries;
+  int trials_run = 0;      // (method, trial) pairs run now
+  int trials_resumed = 0;  // pairs found in the folder
+};
+
+// Runs every (trial, method) pair not yet in the folder. Writes, in out_dir: trials.jsonl and
+// timings.jsonl (appended and flushed per trial, in trial-major order whatever the job
+// count), summary.csv, summary.md, config.yaml (the resolved experiment) and manifest.json.
+// Throws std::runtime_error when the folder holds results of a different configuration (or
+// results without --resume), ConfigError for configuration problems found while running.
+// Progress goes to `progress`.
+RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& registry, const RunOptions& options,
+                         std::ostream& progress);
+
+}  // namespace saferpath::experiment

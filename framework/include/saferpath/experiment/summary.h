@@ -1,0 +1,43 @@
+#pragma once
+// Per-method statistics of an experiment's trials, and the tables written from them.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "saferpath/experiment/trial.h"
+
+namespace saferpath::experiment {
+
+struct Interval {
+  double low = 0.0, high = 0.0;
+};
+
+// The Wilson score interval of a binomial proportion (successes of n) at normal quantile z
+// (1.96 for 95 %). n = 0 gives [0, 1].
+Interval wilson_interval(int successes, int n, double z = 1.959963984540054);
+
+struct MethodSummary {
+  std::string method, label;
+  int trials = 0, successes = 0;
+  double success_rate = 0.0;
+  Interval success_ci;                     // 95 % Wilson
+  double collisions_mean = 0.0, collisions_sd = 0.0;
+  double time_mean = 0.0, time_sd = 0.0;   // over successful trials
+  double path_mean = 0.0;                  // metres, over all trials
+  double clearance_mean = 0.0, clearance_min = 0.0;
+  double emergency_mean = 0.0;
+  std::array<double, kPipelineStageCount> p50_ms{}, p99_ms{};  // median of trial p50s, max of trial p99s
+};
+
+// Statistics per method, in the experiment's method order. Records of other methods are ignored.
+std::vector<MethodSummary> summarize(const ExperimentSpec& spec, const std::vector<TrialRecord>& records,
+                                     const std::vector<TrialTimings>& timings);
+
+std::string summary_csv(const std::vector<MethodSummary>& summaries);
+
+// A table shaped like the paper's: method, success % [95 % CI], collisions/trial, time, path,
+// clearance, emergency activations, compute; with the guidance note under it.
+std::string summary_markdown(const ExperimentSpec& spec, const std::vector<MethodSummary>& summaries);
+
+}  // namespace saferpath::experiment

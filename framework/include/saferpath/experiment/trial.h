@@ -1,0 +1,55 @@
+#pragma once
+// One closed-loop trial: one method on one seeded world.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "saferpath/experiment/experiment_spec.h"
+#include "saferpath/stage_timings.h"
+
+namespace saferpath::experiment {
+
+// The outcome of one trial. Everything here is deterministic given the experiment and seed
+// (unless a method uses the measured-latency model, whose delays follow real compute time).
+struct TrialRecord {
+  std::string method;
+  int trial = 0;
+  std::uint64_t seed = 0;            // the trial seed (world and plugins)
+  bool success = false;
+  std::string outcome;               // "goal reached", "left region", "timeout", "failed: ..."
+  double time = 0.0;                 // simulated seconds until success, or the time limit
+  double path_length = 0.0;          // metres
+  int collisions = 0;                // contact episodes
+  double min_clearance = 0.0;        // metres (footprint to the nearest obstacle)
+  int emergency_activations = 0;     // switches into an emergency rotation or stop
+  int frames = 0;                    // camera frames processed
+  int failed_frames = 0;             // frames in which a stage failed (the robot stopped)
+  Pose2 final_pose;
+  std::vector<Point2> path;          // robot positions, one per camera frame, plus the final one
+  std::vector<Point2> collision_points;
+};
+
+// Wall-time statistics of one trial, per pipeline stage (not deterministic; kept apart).
+struct TrialTimings {
+  std::string method;
+  int trial = 0;
+  std::array<double, kPipelineStageCount> p50{}, p99{}, max{};  // seconds
+  std::array<std::size_t, kPipelineStageCount> count{};
+};
+
+struct TrialResult {
+  TrialRecord record;
+  TrialTimings timings;
+};
+
+// The seed of trial `index` of an experiment with seed `experiment_seed`.
+std::uint64_t trial_seed(std::uint64_t experiment_seed, int index);
+
+// Runs method `method` of `spec` on trial `index`. Configuration problems throw; run-time
+// failures of stages are part of the result (the pipeline stops the robot).
+TrialResult run_trial(const ExperimentSpec& spec, std::size_t method, int index, const PluginRegistry& registry,
+                      const Logger& logger);
+
+}  // namespace saferpath::experiment

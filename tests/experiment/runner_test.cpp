@@ -1,0 +1,144 @@
+// The experiment runner: determinism across job counts, resume, success rules, statistics.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "saferpath/experiment/records.h"
+#include "saferpath/experiment/runner.h"
+
+namespace saferpath::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Runner : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("saferpath_runner_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  ExperimentDocument load(const std::vector<std::string>& overrides = {}) {
+    return load_experiment(std::string(SAFERPATH_SOURCE_DIR) + "/configs/experiments/smoke_corridor.yaml", overrides,
+                           registry_);
+  }
+  RunResult run(const ExperimentDocument& doc, const std::string& out, int jobs, std::optional<int> trials = {},
+                bool resume = false) {
+    RunOptions o;
+    o.out_dir = (dir_ / out).string();
+    o.jobs = jobs;
+    o.trials = trials;
+    o.resume = resume;
+    o.quiet = true;
+    std::ostringstream ignored;
+    return run_experiment(doc, registry_, o, ignored);
+  }
+
+  PluginRegistry registry_{Logger(LogLevel::kOff)};
+  fs::path dir_;
+};
+
+TEST_F(Runner, SameSeedGivesIdenticalTrialsWithOneOrTwoJobs) {
+  const ExperimentDocument doc = load({"trials=3"});
+  run(doc, "one", 1);
+  run(doc, "two", 2);
+  const std::string a = read(dir_ / "one" / "trials.jsonl"), b = read(dir_ / "two" / "trials.jsonl");
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
+  // Paired trials: the baseline and SaferPath records of trial i share the trial seed.
+  const std::vector<TrialRecord> records = read_trial_records((dir_ / "one" / "trials.jsonl").string());
+  ASSERT_EQ(records.size(), 6u);
+  EXPECT_EQ(records[0].seed, records[1].seed);
+  EXPECT_NE(records[0].seed, records[2].seed);
+  EXPECT_EQ(records[0].trial, 0);
+  EXPECT_EQ(records[5].trial, 2);
+}
+
+TEST_F(Runner, ResumedRunMatchesAnUninterruptedOne) {
+  const ExperimentDocument doc = load({"trials=3"});
+  run(doc, "full", 2);
+  // Interrupted after 2 trials, with a half-written record at the end (a killed run).
+  run(doc, "resumed", 1, 2);
+  { std::ofstream(dir_ / "resumed" / "trials.jsonl", std::ios::app) << "{\"method\": \"base"; }
+  EXPECT_THROW(run(doc, "resumed", 1), std::runtime_error);  // results exist: --resume needed
+  const RunResult r = run(doc, "resumed", 2, {}, true);
+  EXPECT_EQ(r.trials_resumed, 4);
+  EXPECT_EQ(r.trials_run, 2);
+  EXPECT_EQ(read(dir_ / "resumed" / "trials.jsonl"), read(dir_ / "full" / "trials.jsonl"));
+  // The same summary, except wall-time columns (compute time is not deterministic).
+  const RunResult again = run(doc, "resumed", 1, {}, true);
+  EXPECT_EQ(again.trials_run, 0);
+  ASSERT_EQ(again.summaries.size(), r.summaries.size());
+  for (std::size_t m = 0; m < r.summaries.size(); ++m) {
+    EXPECT_EQ(again.summaries[m].successes, r.summaries[m].successes);
+    EXPECT_DOUBLE_EQ(again.summaries[m].path_mean, r.summaries[m].path_mean);
+    EXPECT_DOUBLE_EQ(again.summaries[m].collisions_mean, r.summaries[m].collisions_mean);
+  }
+  // Another configuration must not be resumed into the same folder.
+  EXPECT_THROW(run(load({"trials=3", "seed=8"}), "resumed", 1, {}, true), std::runtime_error);
+}
+
+TEST_F(Runner, SuccessRules) {
+  // The baseline follows the centre line to the goal: success, no collision.
+  const RunResult goal = run(load({"trials=1"}), "goal", 1);
+  EXPECT_EQ(goal.summaries[0].successes, 1);
+  EXPECT_EQ(goal.summaries[0].collisions_mean, 0.0);
+  // Leave-region success: the region ends 2 m ahead of the start.
+  const RunResult leave = run(load({"trials=1", "mission.success=leave_region", "mission.region=[-1, -2, 2, 2]"}), "leave", 1);
+  const std::vector<TrialRecord> r = read_trial_records((dir_ / "leave" / "trials.jsonl").string());
+  ASSERT_FALSE(r.empty());
+  EXPECT_TRUE(r[0].success);
+  EXPECT_EQ(r[0].outcome, "left region");
+  EXPECT_GT(r[0].final_pose.x, 2.0);
+  EXPECT_LT(r[0].time, 20.0);
+  // A goal out of reach within the time limit: timeout.
+  const RunResult late = run(load({"trials=1", "time_limit=5"}), "late", 1);
+  EXPECT_EQ(late.summaries[0].successes, 0);
+  EXPECT_EQ(read_trial_records((dir_ / "late" / "trials.jsonl").string())[0].outcome, "timeout");
+}
+
+TEST(Summary, WilsonIntervalKnownValues) {
+  // Reference values of the Wilson score interval at z = 1.96.
+  const Interval a = wilson_interval(8, 10);
+  EXPECT_NEAR(a.low, 0.4902, 1e-4);
+  EXPECT_NEAR(a.high, 0.9433, 1e-4);
+  const Interval all = wilson_interval(50, 50);
+  EXPECT_NEAR(all.low, 0.9287, 1e-4);
+  EXPECT_DOUBLE_EQ(all.high, 1.0);
+  const Interval none = wilson_interval(0, 0);
+  EXPECT_EQ(none.low, 0.0);
+  EXPECT_EQ(none.high, 1.0);
+}
+
+TEST(Records, RoundTripAndPartialLines) {
+  TrialRecord r;
+  r.method = "m";
+  r.trial = 3;
+  r.seed = 18446744073709551615ULL;
+  r.success = true;
+  r.outcome = "goal reached";
+  r.time = 12.5;
+  r.path = {{0, 0}, {1, 0.5}};
+  const TrialRecord back = trial_record_from_json(to_json_line(r));
+  EXPECT_EQ(back.seed, r.seed);
+  EXPECT_EQ(back.outcome, r.outcome);
+  ASSERT_EQ(back.path.size(), 2u);
+  EXPECT_DOUBLE_EQ(back.path[1].y, 0.5);
+  EXPECT_THROW(trial_record_from_json("{\"method\": 3}"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace saferpath::experiment
