@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "saferpath/config_validation.h"
+#include "saferpath/experiment/figures.h"
 #include "saferpath/experiment/records.h"
 #include "saferpath/version.h"
 
@@ -166,6 +167,9 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
   result.summaries = summarize(spec, records, timings);
   write_file(out / "summary.csv", summary_csv(result.summaries));
   write_file(out / "summary.md", summary_markdown(spec, result.summaries));
+  if (options.figures)
+    for (const MethodSpec& m : spec.methods)
+      write_paths_figure(spec, m.name, records, (out / ("paths_" + m.name + ".png")).string());
 
   nlohmann::json manifest = {{"saferpath_version", SAFERPATH_VERSION_STRING},
                              {"git_revision", SAFERPATH_GIT_REVISION},
