@@ -34,3 +34,12 @@ set_target_properties(PkgConfig::IPOPT PROPERTIES INTERFACE_INCLUDE_DIRECTORIES 
 target_include_directories(saferpath_ipopt SYSTEM INTERFACE ${_ipopt_includes})
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# OMPL (the `route` guidance planner). Its config gives variables only. Link libompl.so alone:
+# ${OMPL_LIBRARIES} and ompl.pc name Boost .so files Debian does not install, and ompl.pc
+# injects -std=c++14. OMPL's headers carry Eigen types (no -march=native anywhere).
+find_package(ompl 1.5 REQUIRED)
+find_library(OMPL_LIBRARY ompl HINTS ${OMPL_LIBRARY_DIRS} REQUIRED)
+add_library(saferpath_ompl INTERFACE)
+target_include_directories(saferpath_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(saferpath_ompl INTERFACE ${OMPL_LIBRARY} Eigen3::Eigen)

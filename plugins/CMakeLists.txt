@@ -4,6 +4,8 @@
 set(SAFERPATH_PLUGIN_FOLDERS
   depth/sim_depth
   guidance/fixed
+  guidance/route
+  guidance/explore
   mapper/none
   mapper/tsm
   refiner/passthrough

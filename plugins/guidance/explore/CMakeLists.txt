@@ -1,0 +1,1 @@
+saferpath_add_plugin(saferpath_guidance_explore SOURCES explore_guidance.cpp)
