@@ -1,0 +1,15 @@
+# Paper experiment 2: exploration without a goal in a dense field; the guidance is blind to
+# obstacles (the role of NoMaD with its goal masked). Success: leave the field.
+name: dense_exploration
+description: "Dense exploration: leave a 10 m x 10 m field of unseen boxes and cylinders without a goal (TurtleBot3)."
+guidance_note: "`explore` — goal-free forward arcs with correlated curvature, blind to obstacles; surrogate guidance, not NoMaD."
+seed: 201
+trials: 50
+time_limit: 120
+robot: {extends: ../../robots/turtlebot3.yaml}
+scene: {extends: ../../scenes/dense_field.yaml}
+mission: {start: [0.0, 0.0, 0.0], success: leave_region, region: [-5.0, -5.0, 5.0, 5.0]}
+methods:
+  baseline: {label: "Baseline (guidance + PD)", extends: ../../methods/baseline.yaml,
+             pipeline: {guidance: &guidance {plugin: explore, waypoints: 8, spacing: 0.25}}}
+  saferpath: {label: SaferPath, extends: ../../methods/saferpath.yaml, pipeline: {guidance: *guidance}}

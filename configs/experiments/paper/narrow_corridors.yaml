@@ -1,0 +1,14 @@
+# Paper experiment 3: narrow, irregular passages a little wider than the robot.
+name: narrow_corridors
+description: "Narrow corridors: a zig-zag passage 0.7 m between the walls with a few unseen boxes (TurtleBot3)."
+guidance_note: "`route` — OMPL RRT* on the prior layer (the passage without the unseen boxes); surrogate guidance, not GNM/ViNT/NoMaD."
+seed: 301
+trials: 50
+time_limit: 120
+robot: {extends: ../../robots/turtlebot3.yaml}
+scene: {extends: ../../scenes/narrow_corridors.yaml}
+mission: {start: [0.0, 0.0, 0.0], goal: [9.5, 0.0], goal_tolerance: 0.3, success: goal}
+methods:
+  baseline: {label: "Baseline (guidance + PD)", extends: ../../methods/baseline.yaml,
+             pipeline: {guidance: &guidance {plugin: route, waypoints: 8, spacing: 0.25, clearance_margin: 0.03, max_iterations: 20000}}}
+  saferpath: {label: SaferPath, extends: ../../methods/saferpath.yaml, pipeline: {guidance: *guidance}}

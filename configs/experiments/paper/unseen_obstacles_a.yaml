@@ -1,0 +1,15 @@
+# Paper experiment 1, scene A: guidance planned on the original corridor; unseen boxes are
+# added along the sides at deployment.
+name: unseen_obstacles_a
+description: "Unseen obstacles, scene A: boxes added along both sides of a corridor (TurtleBot3)."
+guidance_note: "`route` — OMPL RRT* on the prior layer (the corridor without the unseen boxes); surrogate guidance, not GNM/ViNT/NoMaD."
+seed: 101
+trials: 50
+time_limit: 90
+robot: {extends: ../../robots/turtlebot3.yaml}
+scene: {extends: ../../scenes/example_corridor.yaml}
+mission: {start: [0.0, 0.0, 0.0], goal: [10.0, 0.0], goal_tolerance: 0.3, success: goal}
+methods:
+  baseline: {label: "Baseline (guidance + PD)", extends: ../../methods/baseline.yaml,
+             pipeline: {guidance: &guidance {plugin: route, waypoints: 8, spacing: 0.25}}}
+  saferpath: {label: SaferPath, extends: ../../methods/saferpath.yaml, pipeline: {guidance: *guidance}}

@@ -1,0 +1,15 @@
+# paper experiment 1, scene B: guidance planned on the original corridor; unseen boxes are
+# added along the sides at deployment.
+name: unseen_obstacles_b
+description: "Unseen obstacles, scene B: boxes along the sides and obstacles in the middle of the corridor (TurtleBot3)."
+guidance_note: "`route` — OMPL RRT* on the prior layer (the corridor without the unseen boxes); surrogate guidance, not GNM/ViNT/NoMaD."
+seed: 102
+trials: 50
+time_limit: 90
+robot: {extends: ../../robots/turtlebot3.yaml}
+scene: {extends: ../../scenes/corridor_b.yaml}
+mission: {start: [0.0, 0.0, 0.0], goal: [10.0, 0.0], goal_tolerance: 0.3, success: goal}
+methods:
+  baseline: {label: "Baseline (guidance + PD)", extends: ../../methods/baseline.yaml,
+             pipeline: {guidance: &guidance {plugin: route, waypoints: 8, spacing: 0.25}}}
+  saferpath: {label: SaferPath, extends: ../../methods/saferpath.yaml, pipeline: {guidance: *guidance}}
