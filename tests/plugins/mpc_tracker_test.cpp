@@ -1,10 +1,12 @@
 // Known-answer tests of the `mpc` tracker: analytic derivatives against finite differences,
 // the reference resampling, a closed-form K = 1 solution, closed-loop tracking of a line and a
 // circle with the exact unicycle, bounds, back-end agreement, warm start and the failure path.
-#include <gtest/gtest.h>
-
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
 
 #include "../../plugins/tracker/mpc/reference_resampler.h"
 #include "../../plugins/tracker/mpc/unicycle_shooting.h"
@@ -167,6 +169,70 @@ TEST(MpcReference, ResamplesFromTheNearestPointAndHoldsTheLastPose) {
   const mpc::ResampledReference single = mpc::resample_from_nearest({{2, 3, 1}}, {0, 0}, 0.1, 3);
   ASSERT_EQ(single.poses.size(), 3u);
   EXPECT_DOUBLE_EQ(single.poses[2].x, 2.0);
+}
+
+// The resampler sums arc lengths only as far as it reads them; it must give bit for bit what
+// summing the whole path first gives (this reference is that straightforward version).
+mpc::ResampledReference whole_path_resample(const std::vector<Pose2>& path, Point2 origin, double spacing, int count) {
+  mpc::ResampledReference out;
+  const std::size_t segments = path.size() - 1;
+  std::vector<double> arc(path.size(), 0.0);
+  for (std::size_t i = 0; i < segments; ++i)
+    arc[i + 1] = arc[i] + std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
+  double best = INFINITY;
+  for (std::size_t i = 0; i < std::max<std::size_t>(segments, 1); ++i) {
+    const Pose2& a = path[i];
+    const Pose2& b = segments == 0 ? path[i] : path[i + 1];
+    const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+    const double t = len2 > 0.0 ? std::clamp(((origin.x - a.x) * dx + (origin.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+    const double d = std::hypot(a.x + t * dx - origin.x, a.y + t * dy - origin.y);
+    if (d < best) {
+      best = d;
+      out.start_arc = arc[i] + t * (arc.size() > i + 1 ? arc[i + 1] - arc[i] : 0.0);
+    }
+  }
+  std::size_t seg = 0;
+  for (int k = 0; k < count; ++k) {
+    const double s = out.start_arc + k * spacing;
+    if (segments == 0 || s >= arc.back()) {
+      out.poses.push_back(path.back());
+      if (k > 0 && s > arc.back() + 1e-12) ++out.padded;
+      continue;
+    }
+    while (seg + 1 < segments && arc[seg + 1] <= s) ++seg;
+    const double len = arc[seg + 1] - arc[seg];
+    const double t = std::clamp(len > 0.0 ? (s - arc[seg]) / len : 0.0, 0.0, 1.0);
+    const Pose2 &a = path[seg], &b = path[seg + 1];
+    out.poses.push_back(
+        {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), wrap_angle(a.theta + t * wrap_angle(b.theta - a.theta))});
+  }
+  return out;
+}
+
+TEST(MpcReference, LazyArcLengthsGiveTheWholePathResult) {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> step(-0.3, 0.3), angle(-3.0, 3.0), where(-2.0, 6.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Pose2> path{{where(rng), where(rng), angle(rng)}};
+    for (int i = 1 + trial % 60; i > 0; --i) {
+      const bool repeat = trial % 7 == 0 && i % 5 == 0;  // some zero-length segments
+      path.push_back({path.back().x + (repeat ? 0.0 : std::abs(step(rng)) + 0.01),
+                      path.back().y + (repeat ? 0.0 : step(rng)), angle(rng)});
+    }
+    const Point2 origin{where(rng), where(rng) * 0.2};
+    const double spacing = trial % 11 == 0 ? 0.0 : 0.02 + 0.001 * trial;
+    const int count = 1 + trial % 30;
+    const mpc::ResampledReference a = mpc::resample_from_nearest(path, origin, spacing, count);
+    const mpc::ResampledReference b = whole_path_resample(path, origin, spacing, count);
+    ASSERT_EQ(a.poses.size(), b.poses.size());
+    EXPECT_EQ(a.start_arc, b.start_arc) << trial;
+    EXPECT_EQ(a.padded, b.padded) << trial;
+    for (std::size_t k = 0; k < a.poses.size(); ++k) {
+      EXPECT_EQ(a.poses[k].x, b.poses[k].x) << trial << " " << k;
+      EXPECT_EQ(a.poses[k].y, b.poses[k].y) << trial << " " << k;
+      EXPECT_EQ(a.poses[k].theta, b.poses[k].theta) << trial << " " << k;
+    }
+  }
 }
 
 TEST_F(MpcTrackerTest, HorizonOneMatchesTheClosedFormSolution) {

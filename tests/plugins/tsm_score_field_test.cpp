@@ -1,19 +1,23 @@
 // Known-answer tests of the TSM stages compiled in directly: the signed distance score
 // against a brute-force Euclidean distance transform, the score field's bilinear look-up and
 // exact gradient, and the classifier and refinement on hand-made inputs.
-#include <gtest/gtest.h>
+#include "tsm_score_field.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
+#include <vector>
 
+#include <gtest/gtest.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "free_space_classifier.h"
 #include "free_space_refinement.h"
 #include "saferpath/camera_model.h"
 #include "signed_score.h"
-#include "tsm_score_field.h"
 
 namespace saferpath::tsm {
 namespace {
@@ -68,6 +72,56 @@ TEST(TsmSignedScore, DistancesMatchBruteForceEuclideanTransform) {
     cv::minMaxLoc(score, &lo, &hi);
     EXPECT_NEAR(std::max(-lo, hi), 1.0, 1e-6);
     EXPECT_NEAR(score.at<float>(0, 0), (expected.at<double>(0, 0) - 0.5) / largest, 1e-5);
+  }
+}
+
+// The distance transforms are computed on each region's bounding box only; they must equal
+// OpenCV's on the whole image bit for bit, and the score the straightforward two-pass formula.
+TEST(TsmSignedScore, BoundingBoxTransformsEqualWholeImageTransforms) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int rows = 12 + trial % 37, cols = 10 + (trial * 7) % 41;
+    cv::Mat free_mask(rows, cols, CV_8UC1, cv::Scalar(trial % 2 ? 255 : 0));
+    // A few rectangles of the other region, sometimes touching the borders.
+    std::uniform_int_distribution<int> rr(-3, rows), cc(-3, cols), size(1, 12);
+    for (int k = 1 + trial % 4; k > 0; --k) {
+      const cv::Rect box = cv::Rect(cc(rng), rr(rng), size(rng), size(rng)) & cv::Rect(0, 0, cols, rows);
+      free_mask(box).setTo(trial % 2 ? 0 : 255);
+    }
+    if (trial % 3 == 0) free_mask.row(rows - 1).setTo(255);
+    const int free_count = cv::countNonZero(free_mask);
+    if (free_count == 0 || free_count == rows * cols) continue;
+    for (const auto normalisation :
+         {ScoreSettings::Normalisation::kFrameMax, ScoreSettings::Normalisation::kFixedScale}) {
+      ScoreSettings settings;
+      settings.normalisation = normalisation;
+      SignedScore signed_score(settings);
+      cv::Mat score;
+      signed_score.compute(free_mask, score);
+      cv::Mat obstacle_mask, d_obstacle, d_free;
+      cv::compare(free_mask, 0, obstacle_mask, cv::CMP_EQ);
+      cv::distanceTransform(obstacle_mask, d_obstacle, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+      cv::distanceTransform(free_mask, d_free, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+      ASSERT_EQ(cv::countNonZero(d_obstacle != signed_score.obstacle_distance()), 0) << trial;
+      ASSERT_EQ(cv::countNonZero(d_free != signed_score.free_distance()), 0) << trial;
+      const float offset = static_cast<float>(settings.boundary_offset);
+      cv::Mat raw(rows, cols, CV_32FC1);
+      float largest = 0.0f;
+      for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+          const float v =
+              free_mask.at<unsigned char>(r, c) ? offset - d_free.at<float>(r, c) : d_obstacle.at<float>(r, c) - offset;
+          raw.at<float>(r, c) = v;
+          largest = std::max(largest, std::abs(v));
+        }
+      const float scale = normalisation == ScoreSettings::Normalisation::kFrameMax
+                              ? largest
+                              : static_cast<float>(settings.distance_scale);
+      for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c)
+          ASSERT_EQ(score.at<float>(r, c), std::clamp(raw.at<float>(r, c) * (1.0f / scale), -1.0f, 1.0f))
+              << trial << " " << r << "," << c;
+    }
   }
 }
 
@@ -165,6 +219,56 @@ TEST(TsmScoreField, ExactGradientMatchesFiniteDifferences) {
   EXPECT_EQ(checked, 300);
 }
 
+// The batch look-up (vectorised with AVX2 where the CPU has it) gives bit for bit the scores
+// of the portable path, which a one-point call takes.
+TEST(TsmScoreField, BatchLookUpEqualsOnePointLookUps) {
+  const CameraModel cam = distorted_camera();
+  const cv::Mat img = smooth_image(96, 96);
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> fwd(-1.0, 8.0), lat(-4.0, 4.0);
+  std::vector<Point2> points(1027);  // not a multiple of 4
+  for (Point2& p : points) p = {fwd(rng), lat(rng)};
+  points[3] = {std::nan(""), 0.5};
+  points[10] = {1.0, INFINITY};
+  points[11] = {-INFINITY, 0.0};
+  points[12] = {0.1, 0.0};  // below the image
+  for (const ViewPolicy& policy : {ViewPolicy{}, ViewPolicy{0.3, false}}) {
+    const TsmScoreField field(img, cam, policy, "test");
+    std::vector<double> batch(points.size());
+    field.score(points.data(), points.size(), batch.data());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      double one = 0.0;
+      field.score(&points[i], 1, &one);
+      ASSERT_EQ(std::memcmp(&one, &batch[i], sizeof one), 0) << i << ": " << one << " vs " << batch[i];
+    }
+  }
+}
+
+TEST(TsmScoreField, NearFloorReadsTheSameLateralOffsetAtTheNearestVisibleDistance) {
+  // Bottom row: -0.7 left of column 53, +0.5 from it. The nearest floor seen is at
+  // x0 = h fy / (95 - cy) = 0.5 * 91.1 / 46.5 = 0.9796 m.
+  CameraModel::Intrinsics k{51.3, 91.1, 48.3, 48.5, {}, 96, 96};
+  const CameraModel cam(k, CameraModel::Mount{0.5, 0.0, 0.0, 0.0});
+  cv::Mat img(96, 96, CV_32FC1, cv::Scalar(0.0f));
+  img(cv::Rect(0, 90, 53, 6)).setTo(-0.7f);
+  img(cv::Rect(53, 90, 43, 6)).setTo(0.5f);
+  const TsmScoreField field(img, cam, ViewPolicy{1.0, true}, "near");
+  // (0.3, -0.05): along its camera ray it would read column 48.3 + 51.3 * 0.05 / 0.3 = 56.9
+  // (+0.5); at the same lateral offset at x0 it reads column 48.3 + 51.3 * 0.05 / 0.9796 = 50.9.
+  EXPECT_NEAR(field.score({0.3, -0.05}), -0.7, 1e-6);
+  EXPECT_NEAR(field.score({0.3, -0.05}), field.score({0.9797, -0.05}), 1e-6);
+  // Beside the robot, still within the view at x0: the same rule; far beside: out of view.
+  EXPECT_NEAR(field.score({0.1, -0.4}), 0.5, 1e-6);
+  EXPECT_DOUBLE_EQ(field.score({0.1, -3.0}), 1.0);
+  // Its gradient does not change with x there.
+  double s = 0;
+  Point2 g{9, 9};
+  const Point2 q{0.5, -0.05};
+  field.score_with_gradient(&q, 1, &s, &g);
+  EXPECT_DOUBLE_EQ(g.x, 0.0);
+  EXPECT_NEAR(s, -0.7, 1e-6);
+}
+
 TEST(TsmScoreField, OutOfViewPolicyAndNonFinitePoints) {
   CameraModel::Intrinsics k{51.3, 91.1, 48.3, 48.5, {}, 96, 96};
   const CameraModel cam(k, CameraModel::Mount{0.5, 0.0, 0.0, 0.0});
@@ -179,7 +283,7 @@ TEST(TsmScoreField, OutOfViewPolicyAndNonFinitePoints) {
   }
   EXPECT_DOUBLE_EQ(lenient.score(behind), -1.0);
   EXPECT_DOUBLE_EQ(lenient.score(beside), -1.0);
-  EXPECT_NEAR(lenient.score(near_floor), -0.7, 1e-6);  // the bottom row, clamped
+  EXPECT_NEAR(lenient.score(near_floor), -0.7, 1e-3);  // the floor where the bottom row sees it
   EXPECT_TRUE(strict.is_observed(seen));
   EXPECT_NEAR(strict.score(seen), 0.2, 1e-6);
   const double nan = std::nan("");

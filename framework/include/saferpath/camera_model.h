@@ -130,6 +130,14 @@ class GroundProjector {
     return r2 <= fov_r2_ ? Result::kInFieldOfView : Result::kOutsideFieldOfView;
   }
 
+  // The constants of the map, for hand-vectorised callers (TsmScoreField's AVX2 look-up), which
+  // must evaluate the same expressions in the same order as project_batch() to get its values.
+  struct Coefficients {
+    const double* a;  // 9 values, rows X, Y, Z as a[3i] x + a[3i+1] y + a[3i+2]
+    double k1, k2, p1, p2, k3, fx, fy, cx, cy, fov_r2;
+  };
+  Coefficients coefficients() const { return {a_, k1_, k2_, p1_, p2_, k3_, fx_, fy_, cx_, cy_, fov_r2_}; }
+
   // project() for `count` points at once, without branches (so the compiler can vectorise):
   // u[i], v[i] and result[i] (as the Result enum's underlying value; u/v are 0 for kBehind).
   void project_batch(const Point2* __restrict ground, std::size_t count, double* __restrict u,

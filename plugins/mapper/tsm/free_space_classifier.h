@@ -47,6 +47,7 @@ class FreeSpaceClassifier {
   ClassifierSettings settings_;
   cv::Mat sanitised_, blurred_, gradient_y_;
   std::vector<float> row_weights_;
+  std::vector<float> row_sums_;  // sum of |g_y| per row
   double gradient_scale_ = 1.0;
   double threshold_ = 0.0;
 };

@@ -55,20 +55,17 @@ void FreeSpaceRefinement::mark_discontinuities(const FreeSpaceClassifier& classi
   const float side_limit = static_cast<float>(settings_.side_edge_factor * classifier.threshold());
   const std::vector<float>& weights = classifier.row_weights();
 
+  // A free pixel becomes obstacle on a jump, or (sides) on a side edge; without branches.
   for (int r = 0; r < forced_from; ++r) {
     unsigned char* m = free_mask.ptr<unsigned char>(r);
     const float* g = gy.ptr<float>(r);
-    const float* gx = sides ? gradient_x_.ptr<float>(r) : nullptr;
+    const float* gx = sides ? gradient_x_.ptr<float>(r) : g;  // not used without sides
     const float w = weights[static_cast<std::size_t>(r)];
     for (int c = 0; c < cols; ++c) {
-      if (m[c] != kFree) continue;
-      const float vertical = std::abs(g[c]);
-      if (vertical > jump_limit) {
-        m[c] = 0;
-      } else if (sides) {
-        const float horizontal = std::abs(gx[c]);
-        if (horizontal > vertical && w * horizontal >= side_limit) m[c] = 0;
-      }
+      const float vertical = std::abs(g[c]), horizontal = std::abs(gx[c]);
+      const bool jump = vertical > jump_limit;
+      const bool side = sides & (horizontal > vertical) & (w * horizontal >= side_limit);
+      m[c] = (m[c] == kFree) & (jump | side) ? 0 : m[c];
     }
   }
 }
@@ -89,15 +86,36 @@ void FreeSpaceRefinement::remove_obstacle_specks(cv::Mat& free_mask) {
   const double min_area = settings_.min_obstacle_fraction * free_mask.total();
   if (min_area < 1.0) return;
   cv::compare(free_mask, 0, obstacle_, cv::CMP_EQ);
-  const int count = cv::connectedComponentsWithStats(obstacle_, labels_, stats_, centroids_, 8, CV_32S);
+  // The areas are counted here: connectedComponentsWithStats also gathers bounding boxes and
+  // centroids and is ~10x slower than the labelling alone. Which pixels form a component does
+  // not depend on how the components are numbered, so the result is the same.
+  const int count = cv::connectedComponents(obstacle_, labels_, 8, CV_32S);
+  // Counted run by run: labels come in long runs along a row.
+  areas_.assign(static_cast<std::size_t>(count), 0);
+  for (int r = 0; r < labels_.rows; ++r) {
+    const int* label = labels_.ptr<int>(r);
+    for (int c = 0; c < labels_.cols;) {
+      const int first = c, current = label[c];
+      while (c < labels_.cols && label[c] == current) ++c;
+      areas_[static_cast<std::size_t>(current)] += c - first;
+    }
+  }
+  // small_[label] = 1 when the label is a speck (never the background label 0).
+  small_.assign(static_cast<std::size_t>(count), 0);
   bool any_small = false;
-  for (int i = 1; i < count; ++i) any_small |= stats_.at<int>(i, cv::CC_STAT_AREA) < min_area;
+  for (int i = 1; i < count; ++i) {
+    small_[static_cast<std::size_t>(i)] = areas_[static_cast<std::size_t>(i)] < min_area ? 1 : 0;
+    any_small |= small_[static_cast<std::size_t>(i)] != 0;
+  }
   if (!any_small) return;
   for (int r = 0; r < free_mask.rows; ++r) {
     unsigned char* m = free_mask.ptr<unsigned char>(r);
     const int* label = labels_.ptr<int>(r);
-    for (int c = 0; c < free_mask.cols; ++c)
-      if (label[c] > 0 && stats_.at<int>(label[c], cv::CC_STAT_AREA) < min_area) m[c] = kFree;
+    for (int c = 0; c < free_mask.cols;) {
+      const int first = c, current = label[c];
+      while (c < free_mask.cols && label[c] == current) ++c;
+      if (small_[static_cast<std::size_t>(current)]) std::fill(m + first, m + c, kFree);
+    }
   }
 }
 

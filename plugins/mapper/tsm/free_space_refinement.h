@@ -2,6 +2,8 @@
 // TSM refinement of the preliminary free-space map by horizontal and vertical gradient
 // analysis (the official code's "gradient refinement" is a no-op; this one does real work).
 
+#include <vector>
+
 #include <opencv2/core/mat.hpp>
 
 #include "free_space_classifier.h"
@@ -41,8 +43,10 @@ class FreeSpaceRefinement {
   void remove_obstacle_specks(cv::Mat& free_mask);
 
   RefinementSettings settings_;
-  cv::Mat gradient_x_, obstacle_, labels_, stats_, centroids_;
+  cv::Mat gradient_x_, obstacle_, labels_;
   std::vector<float> band_values_;
+  std::vector<int> areas_;            // pixels per obstacle component label
+  std::vector<unsigned char> small_;  // 1 for the labels of specks
 };
 
 }  // namespace saferpath::tsm

@@ -38,6 +38,10 @@ class SignedScore {
   const cv::Mat& free_distance() const { return free_distance_; }
 
  private:
+  // `distance` = cv::distanceTransform(region) (exact Euclidean), computed on the region's
+  // bounding box only.
+  static void distance_in_region(const cv::Mat& region, cv::Mat& distance);
+
   ScoreSettings settings_;
   cv::Mat obstacle_mask_, obstacle_distance_, free_distance_;
 };

@@ -14,10 +14,10 @@ namespace saferpath::tsm {
 struct ViewPolicy {
   // Behind the camera, beside or above the image, or outside its field of view.
   double out_of_view_value = 1.0;
-  // In front of the camera and below the bottom edge of the image — the floor between the
-  // robot and the bottom row, including beside the robot, where the camera cannot see: true =
-  // read the bottom row at the clamped column (the official behaviour; the TSM forces those
-  // rows free), false = out_of_view_value.
+  // The floor between the robot and the nearest floor the camera sees (x in [0, near) in the
+  // robot frame), where the camera is blind: true = read the floor at the same lateral offset at
+  // that nearest visible distance (the TSM forces the bottom rows free); points still below the
+  // image read the clamped bottom row. false = out_of_view_value.
   bool below_view_reads_bottom_row = true;
 };
 
@@ -47,6 +47,10 @@ class TsmScoreField final : public ScoreField {
  private:
   // Score of one point; writes d score / d(x, y) to *gradient when it is non-null.
   double evaluate(Point2 point, Point2* gradient) const;
+  // The point actually looked up for `p`: p itself, or — for a point in front of the robot but
+  // nearer than the nearest floor the camera sees — the floor at that distance and the same
+  // lateral offset.
+  Point2 near_floor_query(Point2 p) const;
   // True when a pixel has image data under the policy: inside the image and the field of view,
   // or (below_view_reads_bottom_row) anywhere below the image's bottom edge.
   bool readable(const Pixel& pixel, bool in_field_of_view) const;
@@ -57,6 +61,8 @@ class TsmScoreField final : public ScoreField {
   cv::Mat score_;
   CameraModel camera_;
   GroundProjector projector_;
+  double near_floor_x_ = 0.0;  // metres ahead: the nearest floor the bottom row sees (0 = none)
+  bool near_reads_ = false;    // the near-floor rule applies
   ViewPolicy policy_;
   std::string description_;
   const float* data_ = nullptr;

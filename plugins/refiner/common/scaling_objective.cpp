@@ -17,7 +17,9 @@ ScalingObjective::ScalingObjective(const Trajectory& guidance, const ScoreField&
   positions_.resize(n);
   direction_.resize(n);
   segment_.resize(n > 1 ? n - 1 : 0);
-  points_.reserve(tube_point_count(n, settings.tube));
+  point_count_ = tube_point_count(n, settings.tube);
+  points_.reserve(point_count_);
+  scores_.resize(point_count_);
 }
 
 void ScalingObjective::scale_into(double w_x, double w_y, std::vector<Pose2>& poses) const {
@@ -66,11 +68,13 @@ ScalingEvaluation ScalingObjective::evaluate(double w_x, double w_y) {
 
   // Tube stations exactly as append_tube_points(): poses from first_pose on, and the
   // interpolated stations inside every segment that ends at or after first_pose.
-  points_.clear();
+  // Written in place (a no-op resize after the first call).
+  points_.resize(point_count_);
   const int interp = std::max(0, s.tube.interpolation);
+  Point2* out = points_.data();
   const auto station = [&](Point2 c, Point2 dir) {
     const Point2 normal{-dir.y, dir.x};
-    for (double alpha : lateral_) points_.push_back(c + alpha * normal);
+    for (double alpha : lateral_) *out++ = c + alpha * normal;
   };
   for (std::size_t k = 0; k < n; ++k) {
     if (k >= s.tube.first_pose) station(positions_[k], direction_[k]);
@@ -81,20 +85,20 @@ ScalingEvaluation ScalingObjective::evaluate(double w_x, double w_y) {
       station({a.x + t * d.x, a.y + t * d.y}, segment_[k]);
     }
   }
-  scores_.resize(points_.size());
   field_.score(points_.data(), points_.size(), scores_.data());
   lookups_ += static_cast<std::int64_t>(points_.size());
 
+  // Without data-dependent branches (the sums are taken in the same order; adding 0 to the
+  // non-negative penalty leaves it unchanged).
   double safety = 0.0, penalty = 0.0, max_score = -1.0;
   bool feasible = !points_.empty();
   for (double v : scores_) {
-    if (std::isnan(v)) v = 1.0;
+    v = std::isnan(v) ? 1.0 : v;
     safety += v;
     max_score = std::max(max_score, v);
-    if (v > s.threshold) {
-      feasible = false;
-      penalty += v - s.threshold;
-    }
+    const bool over = v > s.threshold;
+    feasible &= !over;
+    penalty += over ? v - s.threshold : 0.0;
   }
   const double reg = (w_x - 1.0) * (w_x - 1.0) + (w_y - 1.0) * (w_y - 1.0);
   ScalingEvaluation e;

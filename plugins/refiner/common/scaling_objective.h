@@ -70,6 +70,7 @@ class ScalingObjective {
   std::vector<Point2> positions_;
   std::vector<Point2> direction_;          // unit heading of each pose of X_opt
   std::vector<Point2> segment_;            // unit direction of each segment (inherited when degenerate)
+  std::size_t point_count_ = 0;  // tube_point_count() of the guidance
   std::vector<Point2> points_;
   std::vector<double> scores_;
   std::int64_t lookups_ = 0;

@@ -37,6 +37,24 @@ std::vector<double> initial_guess(const std::vector<double>& previous, const Rob
   return u;
 }
 
+// reference.to_robot(robot_pose).poses into `out`. Pose2::compose() evaluates cos and sin of
+// the same angle for every pose; here they are evaluated once, so the values are identical.
+void to_robot_frame(const Trajectory& reference, const Pose2& robot_pose, std::vector<Pose2>& out) {
+  const Pose2 inverse = robot_pose.inverse();
+  const Pose2& capture = reference.capture_pose;
+  const bool odom = reference.frame == Frame::kOdom;
+  const double ci = std::cos(inverse.theta), si = std::sin(inverse.theta);
+  const double cc = odom ? 1.0 : std::cos(capture.theta), sc = odom ? 0.0 : std::sin(capture.theta);
+  out.resize(reference.poses.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const Pose2& p = reference.poses[i];
+    const Pose2 q = odom ? p
+                         : Pose2{capture.x + cc * p.x - sc * p.y, capture.y + sc * p.x + cc * p.y,
+                                 wrap_angle(capture.theta + p.theta)};
+    out[i] = {inverse.x + ci * q.x - si * q.y, inverse.y + si * q.x + ci * q.y, wrap_angle(inverse.theta + q.theta)};
+  }
+}
+
 std::unique_ptr<MpcSolver> make_solver(const MpcSettings& s) {
   switch (s.backend) {
     case Backend::kSlsqp: return make_slsqp_solver(s.limits);
@@ -72,15 +90,14 @@ TrackerOutput MpcTracker::solve(const Trajectory& reference, const RobotState& s
   if (!reference.is_finite()) return fail(state, "non-finite reference");
 
   // One frame: the robot frame at the current state, so x_0 = (0, 0, 0).
-  const Trajectory local = reference.to_robot(state.pose);
+  to_robot_frame(reference, state.pose, local_);
   MpcProblem problem;
   problem.horizon = settings_.horizon;
   problem.dt = settings_.dt;
   problem.weights = settings_.weights;
   problem.previous_control = {state.v, state.omega};
   problem.reference =
-      resample_from_nearest(local.poses, {0.0, 0.0}, settings_.reference_speed * settings_.dt, settings_.horizon + 1)
-          .poses;
+      resample_from_nearest(local_, {0.0, 0.0}, settings_.reference_speed * settings_.dt, settings_.horizon + 1).poses;
   control_bounds(settings_, state.v, state.omega, problem.lower, problem.upper);
   if (!problem.is_consistent()) return fail(state, "inconsistent problem");
 

@@ -38,6 +38,7 @@ class MpcTracker final : public Tracker {
   Logger logger_;
   std::unique_ptr<MpcSolver> solver_;
   std::vector<double> previous_solution_;  // empty: cold start
+  std::vector<Pose2> local_;               // scratch: the reference in the robot frame
 };
 
 }  // namespace saferpath::mpc
