@@ -15,7 +15,7 @@ methods:
     label: Baseline (guidance + PD)
     extends: ../methods/baseline.yaml
     pipeline:
-      guidance: &route {plugin: route, waypoints: 8, spacing: 0.25}
+      guidance: &route {plugin: route, waypoints: 8, spacing: 0.25, planning_time: 60}
   saferpath:
     label: SaferPath
     extends: ../methods/saferpath.yaml

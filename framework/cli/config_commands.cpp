@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "saferpath/config_validation.h"
+#include "saferpath/experiment/experiment_spec.h"
 #include "saferpath/pipeline_document.h"
 
 namespace saferpath::cli {
@@ -16,9 +17,22 @@ std::string one_file(const Arguments& args, const char* command) {
 
 }  // namespace
 
+// An experiment file has `methods:`; anything else is a pipeline file.
+bool is_experiment(const std::string& file) {
+  const ConfigNode tree = ConfigLoader().load_file(file);
+  return tree.find("methods") != nullptr;
+}
+
 int validate(const Arguments& args) {
   const std::string file = one_file(args, "validate");
   PluginRegistry registry(Logger(LogLevel::kError));
+  if (is_experiment(file)) {
+    const experiment::ExperimentDocument doc = experiment::load_experiment(file, args.values("--set"), registry);
+    std::cout << file << ": valid experiment '" << doc.spec.name << "'; " << doc.spec.trials << " trials; methods:";
+    for (const experiment::MethodSpec& m : doc.spec.methods) std::cout << " " << m.name;
+    std::cout << "\n";
+    return kExitOk;
+  }
   const PipelineDocument doc = load_pipeline_document(file, args.values("--set"), registry);
   const Parameters& p = doc.parameters.get_section("pipeline");
   std::cout << file << ": valid; robot " << doc.robot.name << "; pipeline " << p.get_plugin("guidance").plugin

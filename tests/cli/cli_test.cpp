@@ -103,3 +103,20 @@ TEST(Cli, DryRunRunsThePipeline) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, EveryShippedPipelineAndExperimentValidates) {
+  int checked = 0;
+  for (const char* folder : {"configs/pipelines", "configs/experiments", "configs/experiments/paper"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(source(folder))) {
+      if (entry.path().extension() != ".yaml") continue;
+      const Result r = run("validate " + entry.path().string());
+      EXPECT_EQ(r.code, 0) << entry.path() << "\n" << r.output;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 7);
+}
+
+}  // namespace

@@ -343,10 +343,13 @@ TEST_F(MpcTrackerTest, BackEndsConvergeToTheSameSolution) {
   s.omega = 0.1;
   const Trajectory ref = circle_reference(1.5, 0.5);
   std::vector<TrackerOutput> outs;
-  for (const char* yaml : {"{plugin: mpc, tolerance: 1e-12, max_iterations: 1000}",
-                           "{plugin: mpc, backend: ipopt, tolerance: 1e-10}",
+  // Ample time (sanitizer builds run ~10x slower), and a limit would fail rather than pass
+  // an early iterate off as the solution.
+  for (const char* yaml : {"{plugin: mpc, tolerance: 1e-12, max_iterations: 1000, max_solve_time: 30, "
+                           "accept_limit_reached: false}",
+                           "{plugin: mpc, backend: ipopt, tolerance: 1e-10, max_solve_time: 30, accept_limit_reached: false}",
                            "{plugin: mpc, backend: ipopt, ipopt_hessian: limited-memory, tolerance: 1e-10, "
-                           "max_iterations: 1000}"}) {
+                           "max_iterations: 1000, max_solve_time: 30, accept_limit_reached: false}"}) {
     outs.push_back(make(yaml)->track(ref, s));
     ASSERT_TRUE(outs.back().ok) << outs.back().status;
   }

@@ -11,5 +11,5 @@ scene: {extends: ../../scenes/corridor_b.yaml}
 mission: {start: [0.0, 0.0, 0.0], goal: [10.0, 0.0], goal_tolerance: 0.3, success: goal}
 methods:
   baseline: {label: "Baseline (guidance + PD)", extends: ../../methods/baseline.yaml,
-             pipeline: {guidance: &guidance {plugin: route, waypoints: 8, spacing: 0.25}}}
+             pipeline: {guidance: &guidance {plugin: route, waypoints: 8, spacing: 0.25, planning_time: 60}}}
   saferpath: {label: SaferPath, extends: ../../methods/saferpath.yaml, pipeline: {guidance: *guidance}}

@@ -6,7 +6,7 @@
 #include <random>
 #include <sstream>
 
-#include "ornstein_uhlenbeck.h"
+#include "saferpath/ornstein_uhlenbeck.h"
 #include "saferpath/guidance_source.h"
 #include "saferpath/plugin.h"
 #include "saferpath/random.h"
@@ -81,7 +81,7 @@ class ExploreGuidance final : public GuidanceSource {
   double max_curvature_;
   double frame_period_;
   double dt_ = 1.0;
-  explore::OrnsteinUhlenbeck latent_;
+  OrnsteinUhlenbeck latent_;
   std::mt19937_64 rng_;
   std::optional<double> last_time_;
 };

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "ornstein_uhlenbeck.h"
+#include "saferpath/ornstein_uhlenbeck.h"
 #include "route_follower.h"
 #include "route_planner.h"
 #include "saferpath/guidance_source.h"
@@ -178,7 +178,7 @@ class RouteGuidance final : public GuidanceSource {
   double heading_bias_;
   double drop_probability_;
   double latency_;
-  route::OrnsteinUhlenbeck lateral_;
+  OrnsteinUhlenbeck lateral_;
   std::mt19937_64 noise_rng_;
   std::mt19937_64 drop_rng_;
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};

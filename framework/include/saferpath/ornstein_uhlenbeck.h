@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-namespace saferpath::route {
+namespace saferpath {
 
 // Stationary zero-mean Gaussian process with standard deviation `sigma` and correlation time
 // `tau`: corr(x(t), x(t + dt)) = exp(-dt / tau). The first value is drawn from the stationary
@@ -39,4 +39,4 @@ class OrnsteinUhlenbeck {
   std::normal_distribution<double> normal_{0.0, 1.0};
 };
 
-}  // namespace saferpath::route
+}  // namespace saferpath
