@@ -51,10 +51,9 @@ ExperimentDocument load_experiment(const std::string& path, const std::vector<st
                                    PluginRegistry& registry) {
   ExperimentDocument doc;
   doc.path = path;
-  doc.tree = ConfigLoader().load_file(path);
-  ConfigLoader::apply_overrides(doc.tree, overrides);
-  registry.load_directories(PluginRegistry::search_path(plugin_paths_of(doc.tree)));
-  doc.parameters = ParameterValidator(&registry).validate_or_throw(doc.tree, experiment_schema());
+  ValidatedDocument loaded = load_validated_document(path, overrides, registry, experiment_schema());
+  doc.tree = std::move(loaded.tree);
+  doc.parameters = std::move(loaded.parameters);
   const Parameters& p = doc.parameters;
   ExperimentSpec& s = doc.spec;
   s.name = p.get_string("name");

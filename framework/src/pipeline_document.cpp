@@ -21,14 +21,23 @@ std::vector<std::string> plugin_paths_of(const ConfigNode& tree) {
   return out;
 }
 
+ValidatedDocument load_validated_document(const std::string& path, const std::vector<std::string>& overrides,
+                                          PluginRegistry& registry, const ParameterSchema& schema) {
+  ValidatedDocument doc;
+  doc.tree = ConfigLoader().load_file(path);
+  ConfigLoader::apply_overrides(doc.tree, overrides);
+  registry.load_directories(PluginRegistry::search_path(plugin_paths_of(doc.tree)));
+  doc.parameters = ParameterValidator(&registry).validate_or_throw(doc.tree, schema);
+  return doc;
+}
+
 PipelineDocument load_pipeline_document(const std::string& path, const std::vector<std::string>& overrides,
                                         PluginRegistry& registry) {
   PipelineDocument doc;
   doc.path = path;
-  doc.tree = ConfigLoader().load_file(path);
-  ConfigLoader::apply_overrides(doc.tree, overrides);
-  registry.load_directories(PluginRegistry::search_path(plugin_paths_of(doc.tree)));
-  doc.parameters = ParameterValidator(&registry).validate_or_throw(doc.tree, pipeline_document_schema());
+  ValidatedDocument loaded = load_validated_document(path, overrides, registry, pipeline_document_schema());
+  doc.tree = std::move(loaded.tree);
+  doc.parameters = std::move(loaded.parameters);
   doc.robot = RobotDescription::from_parameters(doc.parameters.get_section("robot"));
   doc.seed = static_cast<std::uint64_t>(doc.parameters.get_int("seed"));
   doc.log_level = parse_log_level(doc.parameters.get_enum("log_level"));

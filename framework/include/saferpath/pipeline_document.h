@@ -26,6 +26,18 @@ struct PipelineDocument {
 // in. Entries that are not strings are skipped here (validation reports them).
 std::vector<std::string> plugin_paths_of(const ConfigNode& tree);
 
+// Any configuration document after the steps every one goes through.
+struct ValidatedDocument {
+  ConfigNode tree;        // after extends and overrides, before defaults
+  Parameters parameters;  // validated against the schema, defaults filled
+};
+
+// Loads `path` (YAML + extends), applies `overrides`, loads the plugins of its search path
+// (SAFERPATH_PLUGIN_PATH, its plugin_paths:, the built-in folder) into `registry`, and
+// validates it strictly against `schema`. Throws ConfigError listing every problem.
+ValidatedDocument load_validated_document(const std::string& path, const std::vector<std::string>& overrides,
+                                          PluginRegistry& registry, const ParameterSchema& schema);
+
 // Loads `path`, applies `overrides` ("a.b=value"), loads the plugins of the search path
 // (SAFERPATH_PLUGIN_PATH, the file's plugin_paths:, the built-in folder) into `registry`, and
 // validates the whole file. Throws ConfigError listing every problem.
