@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "../support/plugin_factory.h"
 #include "analytic_fields.h"
 #include "saferpath/config_validation.h"
 #include "saferpath/plugin_registry.h"
@@ -19,16 +20,7 @@ class Emergency : public ::testing::Test {
   static void TearDownTestSuite() { delete registry_; }
 
   std::unique_ptr<SafetySupervisor> make(const std::string& yaml) {
-    DiagnosticList d;
-    const PluginBlock block = ParameterValidator(registry_).validate_plugin(
-        ConfigLoader().load_string(yaml, "t.yaml"), InterfaceKind::kSupervisor, "supervisor", d);
-    d.throw_if_any();
-    PluginContext ctx;
-    ctx.robot = &robot_;
-    ctx.registry = registry_;
-    ctx.logger = Logger(LogLevel::kOff);
-    std::unique_ptr<Stage> s = registry_->create(block, ctx);
-    return std::unique_ptr<SafetySupervisor>(dynamic_cast<SafetySupervisor*>(s.release()));
+    return test::make_plugin<SafetySupervisor>(*registry_, robot_, yaml, 0);
   }
 
   // A refinement whose end point marks which frame it came from.

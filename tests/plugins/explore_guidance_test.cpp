@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "../support/plugin_factory.h"
 #include "saferpath/config_validation.h"
 #include "saferpath/guidance_source.h"
 #include "saferpath/plugin_registry.h"
@@ -20,17 +21,7 @@ class ExploreGuidanceTest : public ::testing::Test {
   static void TearDownTestSuite() { delete registry_; }
 
   std::unique_ptr<GuidanceSource> make(const std::string& yaml, std::uint64_t seed = 5) {
-    DiagnosticList d;
-    const PluginBlock block = ParameterValidator(registry_).validate_plugin(
-        ConfigLoader().load_string(yaml, "t.yaml"), InterfaceKind::kGuidance, "x", d);
-    d.throw_if_any();
-    PluginContext ctx;
-    ctx.robot = &robot_;
-    ctx.registry = registry_;
-    ctx.logger = Logger(LogLevel::kOff);
-    ctx.seed = seed;  // no mission: explore needs none
-    std::unique_ptr<Stage> s = registry_->create(block, ctx);
-    return std::unique_ptr<GuidanceSource>(dynamic_cast<GuidanceSource*>(s.release()));
+    return test::make_plugin<GuidanceSource>(*registry_, robot_, yaml, seed);  // no mission: explore needs none
   }
 
   static Observation at(double time, Pose2 pose = {1.0, -2.0, 0.7}) {

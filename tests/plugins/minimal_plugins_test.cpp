@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "../support/plugin_factory.h"
 #include "saferpath/config_validation.h"
 #include "saferpath/guidance_source.h"
 #include "saferpath/plugin_registry.h"
@@ -24,15 +25,7 @@ class MinimalPlugins : public ::testing::Test {
 
   template <class T>
   std::unique_ptr<T> make(const std::string& yaml) {
-    DiagnosticList d;
-    const PluginBlock block =
-        ParameterValidator(registry_).validate_plugin(ConfigLoader().load_string(yaml, "t.yaml"), T::kKind, "x", d);
-    d.throw_if_any();
-    PluginContext ctx;
-    ctx.robot = &robot_;
-    ctx.registry = registry_;
-    std::unique_ptr<Stage> s = registry_->create(block, ctx);
-    return std::unique_ptr<T>(dynamic_cast<T*>(s.release()));
+    return test::make_plugin<T>(*registry_, robot_, yaml, 0);
   }
 
   static PluginRegistry* registry_;

@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
+#include "../support/plugin_factory.h"
 #include "analytic_fields.h"
 #include "saferpath/config_validation.h"
 #include "saferpath/plugin_registry.h"
@@ -37,17 +38,7 @@ class MpSves : public ::testing::Test {
   static void TearDownTestSuite() { delete registry_; }
 
   std::unique_ptr<Refiner> make(const std::string& yaml, std::uint64_t seed = 1) {
-    DiagnosticList d;
-    const PluginBlock block = ParameterValidator(registry_).validate_plugin(
-        ConfigLoader().load_string(yaml, "t.yaml"), InterfaceKind::kRefiner, "refiner", d);
-    d.throw_if_any();
-    PluginContext ctx;
-    ctx.robot = &robot_;
-    ctx.registry = registry_;
-    ctx.seed = seed;
-    ctx.logger = Logger(LogLevel::kOff);
-    std::unique_ptr<Stage> s = registry_->create(block, ctx);
-    return std::unique_ptr<Refiner>(dynamic_cast<Refiner*>(s.release()));
+    return test::make_plugin<Refiner>(*registry_, robot_, yaml, seed);
   }
 
   Refinement run(Refiner& r, const Trajectory& t, const ScoreField& f) { return r.refine({t, f, state_}); }

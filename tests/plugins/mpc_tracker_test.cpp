@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/plugin_factory.h"
 #include "../../plugins/tracker/mpc/reference_resampler.h"
 #include "../../plugins/tracker/mpc/unicycle_shooting.h"
 #include "saferpath/config_validation.h"
@@ -35,16 +36,7 @@ class MpcTrackerTest : public ::testing::Test {
   }
 
   std::unique_ptr<Tracker> make(const std::string& yaml) {
-    DiagnosticList d;
-    const PluginBlock block = ParameterValidator(registry_).validate_plugin(
-        ConfigLoader().load_string(yaml, "t.yaml"), Tracker::kKind, "x", d);
-    d.throw_if_any();
-    PluginContext ctx;
-    ctx.robot = &robot_;
-    ctx.registry = registry_;
-    ctx.logger = Logger(LogLevel::kOff);
-    std::unique_ptr<Stage> s = registry_->create(block, ctx);
-    return std::unique_ptr<Tracker>(dynamic_cast<Tracker*>(s.release()));
+    return test::make_plugin<Tracker>(*registry_, robot_, yaml, 0);
   }
 
   // Asserts `c` within the velocity limits and reachable from `s` within the acceleration limits.

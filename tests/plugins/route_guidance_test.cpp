@@ -7,6 +7,7 @@
 #include <numeric>
 #include <thread>
 
+#include "../support/plugin_factory.h"
 #include "route_planner.h"
 #include "saferpath/config_validation.h"
 #include "saferpath/guidance_source.h"
@@ -173,18 +174,7 @@ class RouteGuidanceTest : public ::testing::Test {
   static void TearDownTestSuite() { delete registry_; }
 
   std::unique_ptr<GuidanceSource> make(const std::string& yaml, const MissionContext* mission, std::uint64_t seed = 5) {
-    DiagnosticList d;
-    const PluginBlock block = ParameterValidator(registry_).validate_plugin(
-        ConfigLoader().load_string(yaml, "t.yaml"), InterfaceKind::kGuidance, "x", d);
-    d.throw_if_any();
-    PluginContext ctx;
-    ctx.robot = &robot_;
-    ctx.registry = registry_;
-    ctx.logger = Logger(LogLevel::kOff);
-    ctx.seed = seed;
-    ctx.mission = mission;
-    std::unique_ptr<Stage> s = registry_->create(block, ctx);
-    return std::unique_ptr<GuidanceSource>(dynamic_cast<GuidanceSource*>(s.release()));
+    return test::make_plugin<GuidanceSource>(*registry_, robot_, yaml, seed, mission);
   }
 
   static MissionContext mission(std::shared_ptr<const PriorMap> map, Pose2 start = {0, 0, 0}, Point2 goal = {5, 0}) {

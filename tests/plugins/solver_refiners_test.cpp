@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "../support/plugin_factory.h"
 #include "analytic_fields.h"
 #include "saferpath/config_validation.h"
 #include "saferpath/plugin_registry.h"
@@ -28,19 +29,9 @@ class SolverRefiners : public ::testing::TestWithParam<std::string> {
   static void TearDownTestSuite() { delete registry_; }
 
   std::unique_ptr<Refiner> make(const std::string& yaml) {
-    DiagnosticList d;
-    const PluginBlock block = ParameterValidator(registry_).validate_plugin(
-        ConfigLoader().load_string(yaml, "t.yaml"), InterfaceKind::kRefiner, "refiner", d);
-    d.throw_if_any();
     robot_.max_linear_velocity = 1.0;
     robot_.max_angular_velocity = 2.0;
-    PluginContext ctx;
-    ctx.robot = &robot_;
-    ctx.registry = registry_;
-    ctx.seed = 3;
-    ctx.logger = Logger(LogLevel::kOff);
-    std::unique_ptr<Stage> s = registry_->create(block, ctx);
-    return std::unique_ptr<Refiner>(dynamic_cast<Refiner*>(s.release()));
+    return test::make_plugin<Refiner>(*registry_, robot_, yaml, 3);
   }
 
   static PluginRegistry* registry_;

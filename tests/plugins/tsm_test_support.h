@@ -12,6 +12,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "../support/plugin_factory.h"
 #include "saferpath/camera_model.h"
 #include "saferpath/config_validation.h"
 #include "saferpath/plugin_registry.h"
@@ -92,22 +93,6 @@ inline RenderedScene render(const CameraModel& camera, const Scene& scene) {
 // One box 1.2-1.6 m ahead, 0.6 m wide, 0.25 m high, in front of a wall at 6 m.
 inline Scene box_scene() { return Scene{{Box{1.2, 1.6, -0.3, 0.3, 0.25}}, 6.0}; }
 
-// Creates a plugin of interface T from a YAML block, for `robot`, with `seed`.
-template <class T>
-std::unique_ptr<T> make_plugin(const PluginRegistry& registry, const RobotDescription& robot, const std::string& yaml,
-                               std::uint64_t seed = 7) {
-  DiagnosticList d;
-  const PluginBlock block =
-      ParameterValidator(&registry).validate_plugin(ConfigLoader().load_string(yaml, "t.yaml"), T::kKind, "x", d);
-  d.throw_if_any();
-  PluginContext ctx;
-  ctx.robot = &robot;
-  ctx.registry = &registry;
-  ctx.seed = seed;
-  ctx.instance = "x";
-  std::unique_ptr<Stage> s = registry.create(block, ctx);
-  return std::unique_ptr<T>(dynamic_cast<T*>(s.release()));
-}
 
 // Intersection over union of two 8-bit masks (non-zero = set).
 inline double iou(const cv::Mat& a, const cv::Mat& b) {
