@@ -8,6 +8,7 @@ add_library(saferpath_core SHARED
   src/config_node.cpp
   src/config_schemas.cpp
   src/config_validation.cpp
+  src/frame_overlay.cpp
   src/geometry.cpp
   src/interfaces.cpp
   src/logger.cpp

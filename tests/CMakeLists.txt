@@ -23,7 +23,8 @@ add_subdirectory(plugins/fixtures)
 saferpath_add_test(core_tests LABELS core
   SOURCES core/geometry_test.cpp core/camera_model_test.cpp core/unicycle_test.cpp
           core/logger_test.cpp core/stage_timings_test.cpp core/random_test.cpp core/tube_test.cpp
-  LINK opencv_calib3d)
+          core/frame_overlay_test.cpp
+  LINK opencv_calib3d opencv_imgproc)
 saferpath_add_test(config_tests LABELS core
   SOURCES config/config_loader_test.cpp config/validation_test.cpp config/robot_config_test.cpp
           config/test_registry.cpp)
@@ -77,7 +78,7 @@ saferpath_add_test(emergency_indicator_tests LABELS core SOURCES plugins/emergen
 add_dependencies(emergency_indicator_tests saferpath_supervisor_emergency_indicator)
 
 # Simulator: world, renderer, simulated robot, latency.
-saferpath_add_test(sim_tests LABELS core SOURCES sim/world_test.cpp sim/camera_renderer_test.cpp sim/sim_robot_test.cpp sim/randomiser_test.cpp sim/latency_test.cpp LINK saferpath::sim opencv_calib3d)
+saferpath_add_test(sim_tests LABELS core SOURCES sim/world_test.cpp sim/camera_renderer_test.cpp sim/sim_robot_test.cpp sim/randomiser_test.cpp sim/latency_test.cpp sim/reachability_test.cpp LINK saferpath::sim opencv_calib3d)
 
 # Refiners: the NLopt and Ipopt solvers of the same safety problem.
 saferpath_add_test(solver_refiner_tests LABELS core SOURCES plugins/solver_refiners_test.cpp)

@@ -7,7 +7,7 @@ guidance_note: "`route` — OMPL RRT* on the prior layer (the scene without its 
 seed: 7
 trials: 4
 time_limit: 70
-robot: {extends: ../robots/turtlebot3.yaml}
+robot: {extends: ../robots/turtlebot3_pitched.yaml}
 scene: {extends: ../scenes/example_corridor.yaml}
 mission: {start: [0.0, 0.0, 0.0], goal: [10.0, 0.0], goal_tolerance: 0.3, success: goal}
 methods:

@@ -6,6 +6,8 @@ pipeline:
   # obstacle and sky regions set that maximum and squash every free-space score toward 0, so a
   # fixed threshold would mean a different clearance in every frame (docs/algorithms.md).
   mapper: {plugin: tsm, depth: sim_depth, normalisation: fixed_scale, distance_scale: 20}
-  refiner: {plugin: mp_sves, particles: 4, samples: 32, iterations: 10, threshold: -0.08}
+  # The tube 0.45 m wide: the 0.3 m robot plus 7.5 cm each side for tracking error, and
+  # delta = -0.1 (the refined trajectory keeps about 2.5 px of image distance from obstacles).
+  refiner: {plugin: mp_sves, particles: 4, samples: 32, iterations: 10, threshold: -0.1, tube_width: 0.45}
   supervisor: emergency_indicator
   tracker: {plugin: mpc, horizon: 10, dt: 0.1}

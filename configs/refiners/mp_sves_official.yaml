@@ -24,6 +24,7 @@ evaluate_means: false
 warm_start: false
 verify: false
 threshold: -0.08
+search_margin: 0.0
 tracking_weights: [100.0, 100.0, 50.0]
 safety_weight: 50.0
 regularization_weight: 0.0

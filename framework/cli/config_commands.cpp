@@ -44,9 +44,11 @@ int validate(const Arguments& args) {
 int config_dump(const Arguments& args) {
   const std::string file = one_file(args, "config dump");
   PluginRegistry registry(Logger(LogLevel::kError));
-  const PipelineDocument doc = load_pipeline_document(file, args.values("--set"), registry);
+  const Parameters resolved =
+      is_experiment(file) ? experiment::load_experiment(file, args.values("--set"), registry).parameters
+                          : load_pipeline_document(file, args.values("--set"), registry).parameters;
   std::cout << "# resolved from " << file << " (extends expanded, overrides applied, defaults filled)\n"
-            << to_yaml(to_config_node(doc.parameters));
+            << to_yaml(to_config_node(resolved));
   return kExitOk;
 }
 

@@ -15,7 +15,7 @@ add_library(saferpath_experiment SHARED experiment_spec.cpp trial.cpp records.cp
 add_library(saferpath::experiment ALIAS saferpath_experiment)
 set_target_properties(saferpath_experiment PROPERTIES
   OUTPUT_NAME saferpath_experiment VERSION ${PROJECT_VERSION} SOVERSION ${SAFERPATH_ABI_MAJOR} EXPORT_NAME experiment)
-target_link_libraries(saferpath_experiment PUBLIC saferpath::sim PRIVATE nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs
+target_link_libraries(saferpath_experiment PUBLIC saferpath::sim PRIVATE nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs opencv_videoio
                       $<BUILD_INTERFACE:saferpath_warnings>)
 # The revision at configure time (re-run cmake to refresh it).
 target_compile_definitions(saferpath_experiment PRIVATE SAFERPATH_GIT_REVISION="${SAFERPATH_GIT_REVISION}")

@@ -30,6 +30,15 @@ ParameterSchema experiment_schema() {
   method.add_section("pipeline", pipeline_schema(), "The method's pipeline").required();
   method.add_section("latency", sim::latency_schema(), "When the method's commands take effect");
 
+  ParameterSchema outputs;
+  outputs.add_bool("paths_figure", true, "Top-down map of every method's trials (paths_<method>.png)");
+  outputs.add_int("frames_first_trial", 0, "Camera-frame figures: first trial recorded").at_least(0);
+  outputs.add_int("frames_trials", 1, "Camera-frame figures: how many trials from frames_first_trial (0 = none)")
+      .at_least(0);
+  outputs.add_int("frames_every", 4, "Camera-frame figures: every n-th camera frame").at_least(1);
+  outputs.add_int("frames_max", 40, "Camera-frame figures: at most this many images per method and trial").at_least(0);
+  outputs.add_bool("video", false, "Also every camera frame of the recorded trials as an MJPG video (.avi)");
+
   ParameterSchema s;
   s.add_string("name", "", "Experiment name (results folder and table titles)").required();
   s.add_string("description", "", "What the experiment reproduces");
@@ -44,6 +53,7 @@ ParameterSchema experiment_schema() {
   s.add_section("scene", sim::world_schema(), "The world (usually `extends: ../../scenes/NAME.yaml`)").required();
   s.add_section("mission", mission, "Start, goal and the success rule");
   s.add_section_map("methods", method, "The methods compared, by name").required();
+  s.add_section("outputs", outputs, "Figures written beside the results (docs/experiments.md)");
   return s;
 }
 
@@ -68,6 +78,13 @@ ExperimentDocument load_experiment(const std::string& path, const std::vector<st
   s.physics_rate = timing.get_double("physics_rate");
   if (s.control_rate < s.frame_rate) timing.fail("control_rate", "must be >= frame_rate");
   if (s.physics_rate < s.control_rate) timing.fail("physics_rate", "must be >= control_rate");
+  const Parameters& outputs = p.get_section("outputs");
+  s.paths_figure = outputs.get_bool("paths_figure");
+  s.frames.first_trial = static_cast<int>(outputs.get_int("frames_first_trial"));
+  s.frames.trials = static_cast<int>(outputs.get_int("frames_trials"));
+  s.frames.every = static_cast<int>(outputs.get_int("frames_every"));
+  s.frames.max_frames = static_cast<int>(outputs.get_int("frames_max"));
+  s.frames.video = outputs.get_bool("video");
   s.robot = RobotDescription::from_parameters(p.get_section("robot"));
   s.scene = p.get_section("scene");
 

@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
+#include "saferpath/frame_overlay.h"
 #include "saferpath/sim/world.h"
 
 namespace saferpath::experiment {
@@ -49,6 +53,33 @@ void write_paths_figure(const ExperimentSpec& spec, const std::string& method, c
   cv::putText(img, spec.name + ": " + method + " (green success, red failure, x collision)", {10, 22},
               cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(20, 20, 20), 1, cv::LINE_AA);
   if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write " + path);
+}
+
+FrameFigureWriter::FrameFigureWriter(const ExperimentSpec& spec, std::string folder)
+    : spec_(spec), folder_(std::move(folder)) {
+  std::filesystem::create_directories(folder_);
+}
+
+void FrameFigureWriter::operator()(const Observation& observation, const FrameReport& frame) {
+  const bool still = written_ < spec_.frames.max_frames && frame.sequence % spec_.frames.every == 0;
+  if (!still && !spec_.frames.video) return;
+  const cv::Mat image = draw_frame_overlay(observation.rgb, spec_.robot.camera, spec_.robot, frame);
+  if (still) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05llu.png", static_cast<unsigned long long>(frame.sequence));
+    const std::string path = folder_ + "/" + name;
+    if (!cv::imwrite(path, image)) throw std::runtime_error("cannot write " + path);
+    ++written_;
+  }
+  if (spec_.frames.video) {
+    if (!video_) {
+      const std::string path = folder_ + ".avi";
+      video_ = std::make_shared<cv::VideoWriter>(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), spec_.frame_rate,
+                                                 image.size());
+      if (!video_->isOpened()) throw std::runtime_error("cannot open the video " + path + " (MJPG)");
+    }
+    video_->write(image);
+  }
 }
 
 }  // namespace saferpath::experiment

@@ -41,6 +41,7 @@ std::string to_json_line(const TrialRecord& r) {
             {"trial", r.trial},
             {"seed", r.seed},
             {"success", r.success},
+            {"solvable", r.solvable},
             {"outcome", r.outcome},
             {"time", r.time},
             {"path_length", r.path_length},
@@ -71,6 +72,7 @@ TrialRecord trial_record_from_json(const std::string& line) {
     r.trial = j.at("trial").get<int>();
     r.seed = j.at("seed").get<std::uint64_t>();
     r.success = j.at("success").get<bool>();
+    r.solvable = j.value("solvable", true);  // records written before the field existed
     r.outcome = j.at("outcome").get<std::string>();
     r.time = j.at("time").get<double>();
     r.path_length = j.at("path_length").get<double>();

@@ -130,7 +130,13 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
         if (failure) return;
       }
       try {
-        TrialResult r = run_trial(spec, tasks[i].method, tasks[i].trial, registry, logger);
+        const Task& task = tasks[i];
+        FrameObserver observer;
+        if (options.figures && task.trial >= spec.frames.first_trial &&
+            task.trial < spec.frames.first_trial + spec.frames.trials)
+          observer = FrameFigureWriter(spec, (out / "frames" / spec.methods[task.method].name /
+                                              ("trial_" + std::to_string(task.trial))).string());
+        TrialResult r = run_trial(spec, task.method, task.trial, registry, logger, observer);
         std::lock_guard<std::mutex> lock(mutex);
         finished[i] = std::move(r);
         // Write the finished prefix in task order: the files do not depend on the job count.
@@ -167,7 +173,7 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
   result.summaries = summarize(spec, records, timings);
   write_file(out / "summary.csv", summary_csv(result.summaries));
   write_file(out / "summary.md", summary_markdown(spec, result.summaries));
-  if (options.figures)
+  if (options.figures && spec.paths_figure)
     for (const MethodSpec& m : spec.methods)
       write_paths_figure(spec, m.name, records, (out / ("paths_" + m.name + ".png")).string());
 

@@ -54,6 +54,8 @@ std::vector<MethodSummary> summarize(const ExperimentSpec& spec, const std::vect
       if (r.method != m.name) continue;
       ++s.trials;
       s.successes += r.success ? 1 : 0;
+      s.solvable += r.solvable ? 1 : 0;
+      s.solvable_successes += r.solvable && r.success ? 1 : 0;
       collisions.push_back(r.collisions);
       if (r.success) times.push_back(r.time);
       paths.push_back(r.path_length);
@@ -87,7 +89,8 @@ std::vector<MethodSummary> summarize(const ExperimentSpec& spec, const std::vect
 
 std::string summary_csv(const std::vector<MethodSummary>& summaries) {
   std::ostringstream out;
-  out << "method,label,trials,successes,success_rate,success_ci_low,success_ci_high,collisions_mean,collisions_sd,"
+  out << "method,label,trials,successes,success_rate,success_ci_low,success_ci_high,solvable,solvable_successes,"
+         "collisions_mean,collisions_sd,"
          "time_mean,time_sd,path_mean,clearance_mean,clearance_min,emergency_mean";
   for (std::size_t st = 0; st < kPipelineStageCount; ++st) {
     const char* n = to_string(static_cast<PipelineStage>(st));
@@ -96,7 +99,8 @@ std::string summary_csv(const std::vector<MethodSummary>& summaries) {
   out << "\n";
   for (const MethodSummary& s : summaries) {
     out << s.method << "," << s.label << "," << s.trials << "," << s.successes << "," << s.success_rate << ","
-        << s.success_ci.low << "," << s.success_ci.high << "," << s.collisions_mean << "," << s.collisions_sd << ","
+        << s.success_ci.low << "," << s.success_ci.high << "," << s.solvable << "," << s.solvable_successes << ","
+        << s.collisions_mean << "," << s.collisions_sd << ","
         << s.time_mean << "," << s.time_sd << "," << s.path_mean << "," << s.clearance_mean << "," << s.clearance_min
         << "," << s.emergency_mean;
     for (std::size_t st = 0; st < kPipelineStageCount; ++st) out << "," << s.p50_ms[st] << "," << s.p99_ms[st];
@@ -109,21 +113,26 @@ std::string summary_markdown(const ExperimentSpec& spec, const std::vector<Metho
   std::ostringstream out;
   out << "## " << spec.name << "\n\n";
   if (!spec.description.empty()) out << spec.description << "\n\n";
-  out << "| Method | Trials | Success % [95% CI] | Collisions / trial | Time to "
+  out << "| Method | Trials | Success % [95% CI] | Success % of solvable | Collisions / trial | Time to "
       << (spec.success == SuccessRule::kReachGoal ? "goal" : "exit") << " (s) | Path (m) | Min clearance (m) | "
       << "Emergency activations | Refine p50 / p99 (ms) | Map p50 (ms) |\n";
-  out << "|---|---|---|---|---|---|---|---|---|---|\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const MethodSummary& s : summaries) {
     const std::size_t refine = static_cast<std::size_t>(PipelineStage::kRefiner);
     const std::size_t map = static_cast<std::size_t>(PipelineStage::kMapper);
     out << "| " << s.label << " | " << s.trials << " | "
         << fmt("%.0f [%.0f, %.0f]", 100 * s.success_rate, 100 * s.success_ci.low, 100 * s.success_ci.high) << " | "
+        << (s.solvable ? fmt("%.0f", 100.0 * s.solvable_successes / s.solvable) : std::string("–")) << " | "
         << fmt("%.2f ± %.2f", s.collisions_mean, s.collisions_sd) << " | "
         << (s.successes ? fmt("%.1f ± %.1f", s.time_mean, s.time_sd) : std::string("–")) << " | "
         << fmt("%.1f", s.path_mean) << " | " << fmt("%.2f (min %.2f)", s.clearance_mean, s.clearance_min) << " | "
         << fmt("%.1f", s.emergency_mean) << " | " << fmt("%.2f / %.2f", s.p50_ms[refine], s.p99_ms[refine]) << " | "
         << fmt("%.2f", s.p50_ms[map]) << " |\n";
   }
+  if (!summaries.empty())
+    out << "\nSolvable: " << summaries.front().solvable << " of " << summaries.front().trials
+        << " trials have a collision-free way to success for the robot (2 cm grid over the whole world, "
+           "unseen obstacles included).\n";
   out << "\nGuidance: " << spec.guidance_note << "\n";
   return out.str();
 }

@@ -6,6 +6,7 @@
 #include "saferpath/random.h"
 #include "saferpath/sim/camera_renderer.h"
 #include "saferpath/sim/latency.h"
+#include "saferpath/sim/reachability.h"
 #include "saferpath/sim/sim_robot.h"
 #include "saferpath/sim/world.h"
 #include "saferpath/sim/world_prior_map.h"
@@ -23,10 +24,22 @@ bool succeeded(const ExperimentSpec& spec, Point2 p) {
   return !spec.region.contains(p);
 }
 
+// Whether the world admits a collision-free way from the start to success for the robot's
+// circumscribed disc (a 2 cm grid over the world, the start, the goal or region, plus 1 m).
+bool solvable(const ExperimentSpec& spec, const sim::World& world) {
+  Bounds2 area = world.bounds();
+  area = area.united({spec.start.position(), spec.start.position()});
+  if (spec.has_goal) area = area.united({spec.goal, spec.goal});
+  if (spec.success == SuccessRule::kLeaveRegion) area = area.united(spec.region);
+  area = {{area.min.x - 1.0, area.min.y - 1.0}, {area.max.x + 1.0, area.max.y + 1.0}};
+  return sim::reachable(world, area, spec.robot.footprint.circumscribed_radius(), 0.02, spec.start.position(),
+                        [&](Point2 p) { return succeeded(spec, p); });
+}
+
 }  // namespace
 
 TrialResult run_trial(const ExperimentSpec& spec, std::size_t method_index, int index,
-                      const PluginRegistry& registry, const Logger& logger) {
+                      const PluginRegistry& registry, const Logger& logger, const FrameObserver& on_frame) {
   const MethodSpec& method = spec.methods.at(method_index);
   const std::uint64_t seed = trial_seed(spec.seed, index);
   // Paired trials: the world depends on the trial only, never on the method.
@@ -54,6 +67,7 @@ TrialResult run_trial(const ExperimentSpec& spec, std::size_t method_index, int 
   r.trial = index;
   r.seed = seed;
   r.outcome = "timeout";
+  r.solvable = solvable(spec, world);
   const double dt = options.physics_step;
   const long steps = static_cast<long>(std::ceil(spec.time_limit / dt));
   const double frame_period = 1.0 / spec.frame_rate, control_period = 1.0 / spec.control_rate;
@@ -84,6 +98,7 @@ TrialResult run_trial(const ExperimentSpec& spec, std::size_t method_index, int 
       obs.state = state;
       obs.state.time = t;
       const FrameReport& f = pipeline.on_frame(obs);
+      if (on_frame) on_frame(obs, f);
       ++r.frames;
       r.failed_frames += f.stage_failed ? 1 : 0;
       const bool emergency = f.decision.emergency || f.decision.action == Decision::Action::kRotate;

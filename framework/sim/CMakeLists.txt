@@ -7,6 +7,7 @@ add_library(saferpath_sim SHARED
   obstacle_grid.cpp
   prism_intersection.cpp
   randomiser.cpp
+  reachability.cpp
   sim_robot.cpp
   world.cpp
   world_from_parameters.cpp
@@ -20,4 +21,4 @@ set_target_properties(saferpath_sim PROPERTIES
   EXPORT_NAME sim)
 target_link_libraries(saferpath_sim
   PUBLIC saferpath::core
-  PRIVATE opencv_calib3d $<BUILD_INTERFACE:saferpath_warnings>)
+  PRIVATE opencv_calib3d opencv_imgproc $<BUILD_INTERFACE:saferpath_warnings>)

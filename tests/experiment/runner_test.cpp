@@ -91,6 +91,30 @@ TEST_F(Runner, ResumedRunMatchesAnUninterruptedOne) {
   EXPECT_THROW(run(load({"trials=3", "seed=8"}), "resumed", 1, {}, true), std::runtime_error);
 }
 
+TEST_F(Runner, CameraFrameFiguresAndVideoForTheChosenTrialsOnly) {
+  const ExperimentDocument doc =
+      load({"trials=2", "time_limit=3", "outputs.frames_first_trial=1", "outputs.frames_every=2",
+            "outputs.frames_max=3", "outputs.video=true"});
+  const RunResult r = run(doc, "frames", 2);
+  EXPECT_EQ(r.trials_run, 4);
+  for (const char* method : {"baseline", "saferpath"}) {
+    const fs::path folder = dir_ / "frames" / "frames" / method;
+    EXPECT_FALSE(fs::exists(folder / "trial_0")) << method;
+    ASSERT_TRUE(fs::is_directory(folder / "trial_1")) << method;
+    int pngs = 0;
+    for (const auto& e : fs::directory_iterator(folder / "trial_1")) pngs += e.path().extension() == ".png";
+    EXPECT_EQ(pngs, 3) << method;  // 7 frames in 3 s at 2 Hz: 0, 2, 4 (at most 3)
+    EXPECT_TRUE(fs::exists(folder / "trial_1" / "frame_00004.png"));
+    EXPECT_GT(fs::file_size(folder / "trial_1.avi"), 1000u) << method;
+  }
+  // Figures do not change the results.
+  run(load({"trials=2", "time_limit=3"}), "plain", 2);
+  EXPECT_EQ(read(dir_ / "frames" / "trials.jsonl"), read(dir_ / "plain" / "trials.jsonl"));
+  // Every smoke corridor world is solvable, and the records and the table say so.
+  for (const TrialRecord& t : read_trial_records((dir_ / "plain" / "trials.jsonl").string())) EXPECT_TRUE(t.solvable);
+  EXPECT_NE(read(dir_ / "plain" / "summary.md").find("Solvable: 2 of 2 trials"), std::string::npos);
+}
+
 TEST_F(Runner, SuccessRules) {
   // The baseline follows the centre line to the goal: success, no collision.
   const RunResult goal = run(load({"trials=1"}), "goal", 1);

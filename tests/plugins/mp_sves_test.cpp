@@ -81,7 +81,7 @@ TEST_F(MpSves, HalfPlaneObstacleGivesTheNearestFeasibleScaling) {
     }
   ASSERT_LT(best, 1e17);
 
-  auto r = make("{plugin: mp_sves, samples: 64, iterations: 20, safety_weight: 0}");
+  auto r = make("{plugin: mp_sves, samples: 64, iterations: 20, safety_weight: 0, search_margin: 0}");
   const Refinement out = run(*r, guidance, field);
   ASSERT_TRUE(out.feasible) << out.brief_report();
   EXPECT_TRUE(check_tube(out.trajectory, field, 0.3, -0.08).safe);
@@ -204,6 +204,26 @@ TEST(ScalingObjective, TubePointsEqualTheCoreTubeOfTheScaledTrajectory) {
   const auto e = identity.evaluate(1.0, 1.0);
   EXPECT_NEAR(e.cost, -50.0 * static_cast<double>(tube_point_count(guidance.size(), settings.tube)), 1e-9);
   EXPECT_TRUE(e.feasible);
+}
+
+TEST(ScalingObjective, SearchMarginTightensFeasibilityAndPenaltyButNotTheThreshold) {
+  // A uniform field at -0.09: feasible for delta = -0.08, not for delta - margin = -0.10.
+  const Trajectory guidance = curving_right();
+  const UniformScoreField field(-0.09);
+  refiner::ScalingObjectiveSettings settings;
+  settings.tube.width = 0.3;
+  settings.safety_weight = 0;
+  settings.penalty_weight = 1;
+  refiner::ScalingObjective plain(guidance, field, settings);
+  const auto a = plain.evaluate(1.0, 1.0);
+  EXPECT_TRUE(a.feasible);
+  EXPECT_NEAR(a.cost, 0.0, 1e-12);  // tracking of W = I is zero up to rounding
+  settings.search_margin = 0.02;
+  refiner::ScalingObjective margin(guidance, field, settings);
+  const auto b = margin.evaluate(1.0, 1.0);
+  EXPECT_FALSE(b.feasible);
+  // The penalty is the violation of the tightened limit: 0.01 per tube point.
+  EXPECT_NEAR(b.cost, 0.01 * static_cast<double>(tube_point_count(guidance.size(), settings.tube)), 1e-9);
 }
 
 // ---- The update rules of the optimiser itself ----

@@ -269,6 +269,26 @@ TEST(TsmScoreField, NearFloorReadsTheSameLateralOffsetAtTheNearestVisibleDistanc
   EXPECT_NEAR(s, -0.7, 1e-6);
 }
 
+TEST(TsmScoreField, FloorUnderTheRobotFollowsTheNearFloorRuleOnlyWithinItsFootprint) {
+  CameraModel::Intrinsics k{51.3, 91.1, 48.3, 48.5, {}, 96, 96};
+  const CameraModel cam(k, CameraModel::Mount{0.5, 0.0, 0.0, 0.0});
+  cv::Mat img(96, 96, CV_32FC1, cv::Scalar(0.0f));
+  img(cv::Rect(0, 90, 96, 6)).setTo(-0.6f);
+  ViewPolicy under{1.0, true, 0.15};
+  const TsmScoreField with(img, cam, under, "under");
+  const TsmScoreField without(img, cam, ViewPolicy{1.0, true}, "camera plane");
+  // Beside the robot, behind the camera plane but over its footprint: the robot stands there.
+  for (const Point2 p : {Point2{-0.02, 0.15}, Point2{-0.149, -0.1}}) {
+    EXPECT_NEAR(with.score(p), -0.6, 1e-6) << p.x;
+    EXPECT_DOUBLE_EQ(without.score(p), 1.0) << p.x;  // behind the camera: out of view
+    double batch = 0;
+    with.score(&p, 1, &batch);
+    EXPECT_EQ(batch, with.score(p));  // the batched path applies the same rule
+  }
+  // Farther back than the footprint: out of view either way.
+  EXPECT_DOUBLE_EQ(with.score({-0.16, 0.0}), 1.0);
+}
+
 TEST(TsmScoreField, OutOfViewPolicyAndNonFinitePoints) {
   CameraModel::Intrinsics k{51.3, 91.1, 48.3, 48.5, {}, 96, 96};
   const CameraModel cam(k, CameraModel::Mount{0.5, 0.0, 0.0, 0.0});

@@ -9,7 +9,7 @@ guidance_note: "`route` — OMPL RRT* on the prior layer; surrogate guidance, no
 seed: 401
 trials: 50
 time_limit: 120
-robot: {extends: ../../robots/turtlebot3.yaml}
+robot: {extends: ../../robots/turtlebot3_pitched.yaml}
 scene: {extends: ../../scenes/narrow_corridors.yaml}
 mission: {start: [0.0, 0.0, 0.0], goal: [9.5, 0.0], goal_tolerance: 0.3, success: goal}
 methods:

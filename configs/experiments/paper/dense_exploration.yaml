@@ -6,7 +6,7 @@ guidance_note: "`explore` — goal-free forward arcs with correlated curvature, 
 seed: 201
 trials: 50
 time_limit: 120
-robot: {extends: ../../robots/turtlebot3.yaml}
+robot: {extends: ../../robots/turtlebot3_pitched.yaml}
 scene: {extends: ../../scenes/dense_field.yaml}
 mission: {start: [0.0, 0.0, 0.0], success: leave_region, region: [-5.0, -5.0, 5.0, 5.0]}
 methods:

@@ -6,8 +6,8 @@ guidance_note: "`route` — OMPL RRT* on the prior layer (the corridor without t
 seed: 101
 trials: 50
 time_limit: 90
-robot: {extends: ../../robots/turtlebot3.yaml}
-scene: {extends: ../../scenes/example_corridor.yaml}
+robot: {extends: ../../robots/turtlebot3_pitched.yaml}
+scene: {extends: ../../scenes/corridor_a.yaml}
 mission: {start: [0.0, 0.0, 0.0], goal: [10.0, 0.0], goal_tolerance: 0.3, success: goal}
 methods:
   baseline: {label: "Baseline (guidance + PD)", extends: ../../methods/baseline.yaml,

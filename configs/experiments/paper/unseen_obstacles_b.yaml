@@ -6,7 +6,7 @@ guidance_note: "`route` — OMPL RRT* on the prior layer (the corridor without t
 seed: 102
 trials: 50
 time_limit: 90
-robot: {extends: ../../robots/turtlebot3.yaml}
+robot: {extends: ../../robots/turtlebot3_pitched.yaml}
 scene: {extends: ../../scenes/corridor_b.yaml}
 mission: {start: [0.0, 0.0, 0.0], goal: [10.0, 0.0], goal_tolerance: 0.3, success: goal}
 methods:

@@ -72,6 +72,10 @@ class TsmMapper final : public TraversabilityMapper {
                "Points in front of the camera but below the image (the near floor, also beside the robot): read the "
                "clamped bottom row, which is "
                "forced traversable, or follow out_of_view");
+    s.add_bool("floor_under_robot", true,
+               "bottom_row also covers the floor under the robot behind the camera (to the back of its footprint): "
+               "the robot stands on it, so a tube station beside the robot never reads 'behind the camera' (false = "
+               "from the camera plane forward only)");
     return s;
   }
 
@@ -83,7 +87,7 @@ class TsmMapper final : public TraversabilityMapper {
         classifier_(classifier_settings(p)),
         refinement_(refinement_settings(p.get_section("refinement"))),
         signed_score_(score_settings(p)),
-        policy_(view_policy(p)),
+        policy_(view_policy(p, *context.robot)),
         logger_(context.logger) {
     if ((map_width_ == 0) != (map_height_ == 0)) p.fail("map_width", "map_width and map_height must both be 0 or both > 0");
   }
@@ -141,11 +145,14 @@ class TsmMapper final : public TraversabilityMapper {
     s.boundary_offset = p.get_double("boundary_offset");
     return s;
   }
-  static tsm::ViewPolicy view_policy(const Parameters& p) {
+  static tsm::ViewPolicy view_policy(const Parameters& p, const RobotDescription& robot) {
     tsm::ViewPolicy v;
     const std::string& mode = p.get_enum("out_of_view");
     v.out_of_view_value = mode == "obstacle" ? 1.0 : mode == "free" ? -1.0 : p.get_double("out_of_view_value");
     v.below_view_reads_bottom_row = p.get_enum("below_view") == "bottom_row";
+    if (p.get_bool("floor_under_robot"))
+      v.near_floor_behind = robot.footprint.shape == Footprint::Shape::kCircle ? robot.footprint.radius
+                                                                               : 0.5 * robot.footprint.length;
     return v;
   }
 

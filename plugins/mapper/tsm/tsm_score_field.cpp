@@ -37,10 +37,12 @@ TsmScoreField::TsmScoreField(cv::Mat score, const CameraModel& camera, const Vie
 }
 
 Point2 TsmScoreField::near_floor_query(Point2 p) const {
-  // Between the robot and the nearest visible floor: the floor at the same lateral offset, at
+  // Between the robot (from the back of its footprint) and the nearest visible floor: the floor
+  // at the same lateral offset, at
   // that nearest distance (the official code reads along the camera ray instead, which lands
   // far to the side for points beside the robot).
-  if (policy_.below_view_reads_bottom_row && near_floor_x_ > 0.0 && p.x >= 0.0 && p.x < near_floor_x_)
+  if (policy_.below_view_reads_bottom_row && near_floor_x_ > 0.0 && p.x >= -policy_.near_floor_behind &&
+      p.x < near_floor_x_)
     return {near_floor_x_, p.y};
   return p;
 }
@@ -252,13 +254,14 @@ void TsmScoreField::score(const Point2* points, std::size_t count, double* score
 #endif
   // In chunks: near-floor points are moved first (see near_floor_query), then looked up.
   constexpr std::size_t kChunk = 256;
+  const double behind = -policy_.near_floor_behind;
   Point2 moved[kChunk];
   for (std::size_t start = 0; start < count; start += kChunk) {
     const std::size_t n = std::min(kChunk, count - start);
     for (std::size_t i = 0; i < n; ++i) {
       const Point2 p = points[start + i];
       // Branchless form of near_floor_query() (NaN compares false, so NaN stays NaN).
-      const bool near = near_reads_ && p.x >= 0.0 && p.x < near_floor_x_;
+      const bool near = near_reads_ && p.x >= behind && p.x < near_floor_x_;
       moved[i] = {near ? near_floor_x_ : p.x, p.y};
     }
     std::size_t done = 0;

@@ -19,6 +19,9 @@ struct ViewPolicy {
   // that nearest visible distance (the TSM forces the bottom rows free); points still below the
   // image read the clamped bottom row. false = out_of_view_value.
   bool below_view_reads_bottom_row = true;
+  // The near-floor rule also covers the floor under the robot behind the camera,
+  // x in [-near_floor_behind, 0): the robot stands on it, so it is floor (0 = from x = 0 only).
+  double near_floor_behind = 0.0;
 };
 
 // Ground point (robot frame at capture) -> pixel through `camera` (whose size must equal the

@@ -20,6 +20,10 @@ TubeSpec tube_spec(const Parameters& p, const RobotDescription& robot) {
 
 void add_scaling_objective_parameters(ParameterSchema& s) {
   s.add_double("threshold", -0.08, "Safety threshold delta: feasible when every tube point scores <= delta").range(-1.0, 1.0);
+  s.add_double("search_margin", 0.02,
+               "The search demands every tube point <= delta - margin, so that its answers (on the "
+               "sparser search tube) survive the dense independent check against delta (official: 0)")
+      .range(0.0, 1.0);
   s.add_doubles("tracking_weights", {100.0, 100.0, 50.0}, "Q = diag(q_x, q_y, q_theta) of the tracking term")
       .length(3, 3)
       .at_least(0);
@@ -41,6 +45,7 @@ ScalingObjectiveSettings scaling_objective_settings(const Parameters& p, const R
   s.smoothness_weight = p.get_double("smoothness_weight");
   s.penalty_weight = p.get_double("penalty_weight");
   s.threshold = p.get_double("threshold");
+  s.search_margin = p.get_double("search_margin");
   s.tube = tube_spec(p, robot);
   return s;
 }

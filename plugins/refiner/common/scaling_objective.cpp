@@ -90,15 +90,16 @@ ScalingEvaluation ScalingObjective::evaluate(double w_x, double w_y) {
 
   // Without data-dependent branches (the sums are taken in the same order; adding 0 to the
   // non-negative penalty leaves it unchanged).
+  const double limit = s.threshold - s.search_margin;
   double safety = 0.0, penalty = 0.0, max_score = -1.0;
   bool feasible = !points_.empty();
   for (double v : scores_) {
     v = std::isnan(v) ? 1.0 : v;
     safety += v;
     max_score = std::max(max_score, v);
-    const bool over = v > s.threshold;
+    const bool over = v > limit;
     feasible &= !over;
-    penalty += over ? v - s.threshold : 0.0;
+    penalty += over ? v - limit : 0.0;
   }
   const double reg = (w_x - 1.0) * (w_x - 1.0) + (w_y - 1.0) * (w_y - 1.0);
   ScalingEvaluation e;

@@ -27,7 +27,8 @@ struct ScalingObjectiveSettings {
   double regularization_weight = 0.0;               // λ_r
   double smoothness_weight = 0.0;
   double penalty_weight = 100.0;
-  double threshold = -0.08;                         // δ
+  double threshold = -0.08;                         // δ (what the independent check demands)
+  double search_margin = 0.0;                       // the search demands S <= δ - margin
   TubeSpec tube;
 };
 

@@ -90,7 +90,7 @@ class NloptRefiner final : public Refiner {
     ScalingObjective objective(request.guidance, request.field, objective_);
     SolveState state;
     state.objective = &objective;
-    state.threshold = objective_.threshold;
+    state.threshold = objective_.threshold - objective_.search_margin;
 
     const bool constrained = algorithm_ == "cobyla" || algorithm_ == "isres";
     const nlopt::algorithm which = algorithm_ == "cobyla"  ? nlopt::LN_COBYLA

@@ -26,7 +26,7 @@ class EmergencyIndicator final : public SafetySupervisor {
     s.add_double("rotation_rate", M_PI / 4, "Yaw rate of the emergency rotation (official: 45 deg in 1 s)")
         .unit("rad/s")
         .greater_than(0);
-    s.add_int("release_after", 2, "Consecutive feasible refinements needed to stop rotating").at_least(1);
+    s.add_int("release_after", 1, "Consecutive feasible refinements needed to stop rotating (1: track the first, as the official code re-plans after its rotation)").at_least(1);
     s.add_double("max_rotation", 2 * M_PI, "Measured rotation after which the robot is reported stuck").unit("rad").greater_than(0);
     s.add_bool("stop_when_stuck", true, "Stuck: stop (true) or keep rotating (false)");
     s.add_enum("tie_break", "clockwise", {"clockwise", "counterclockwise"},

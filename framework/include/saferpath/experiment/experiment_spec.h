@@ -27,6 +27,15 @@ struct MethodSpec {
   sim::LatencyModel latency; // when its commands take effect
 };
 
+// Which trials get camera-frame figures (frame_overlay.h), and how many.
+struct FrameOutputs {
+  int first_trial = 0;   // trials [first_trial, first_trial + trials) of every method
+  int trials = 1;        // 0 = none
+  int every = 4;         // every n-th camera frame of those trials
+  int max_frames = 40;   // at most this many images per (method, trial)
+  bool video = false;    // also every frame of those trials as an MJPG video (.avi)
+};
+
 struct ExperimentSpec {
   std::string name;
   std::string description;
@@ -46,6 +55,8 @@ struct ExperimentSpec {
   Parameters scene;             // validated world section (sim::world_schema())
   std::vector<MethodSpec> methods;
   std::string guidance_note;    // which guidance produced the results (printed with every table)
+  bool paths_figure = true;     // paths_<method>.png
+  FrameOutputs frames;          // frames/<method>/trial_<i>/ and trial_<i>.avi
 };
 
 // The schema of an experiment file.

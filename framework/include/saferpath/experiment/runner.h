@@ -18,7 +18,7 @@ struct RunOptions {
   bool resume = false;              // keep the trials already in out_dir, run the rest
   bool quiet = false;               // no progress output
   bool progress_bar = false;        // a live bar (on a terminal) instead of periodic lines
-  bool figures = true;              // paths_<method>.png per method
+  bool figures = true;              // the figures the experiment's `outputs:` asks for
   std::optional<int> trials;        // override the experiment's trial count
   std::vector<std::string> plugin_libraries;  // for the manifest
 };
@@ -32,7 +32,7 @@ struct RunResult {
 // Runs every (trial, method) pair not yet in the folder. Writes, in out_dir: trials.jsonl and
 // timings.jsonl (appended and flushed per trial, in trial-major order whatever the job
 // count), summary.csv, summary.md, config.yaml (the resolved experiment), manifest.json and
-// (figures) paths_<method>.png.
+// (figures) paths_<method>.png and camera-frame figures frames/<method>/trial_<i>/ (+ .avi).
 // Throws std::runtime_error when the folder holds results of a different configuration (or
 // results without --resume), ConfigError for configuration problems found while running.
 // Progress goes to `progress`.

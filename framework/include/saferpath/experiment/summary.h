@@ -22,6 +22,7 @@ struct MethodSummary {
   int trials = 0, successes = 0;
   double success_rate = 0.0;
   Interval success_ci;                     // 95 % Wilson
+  int solvable = 0, solvable_successes = 0; // trials with a collision-free way to success, and their successes
   double collisions_mean = 0.0, collisions_sd = 0.0;
   double time_mean = 0.0, time_sd = 0.0;   // over successful trials
   double path_mean = 0.0;                  // metres, over all trials
@@ -36,8 +37,9 @@ std::vector<MethodSummary> summarize(const ExperimentSpec& spec, const std::vect
 
 std::string summary_csv(const std::vector<MethodSummary>& summaries);
 
-// A table shaped like the paper's: method, success % [95 % CI], collisions/trial, time, path,
-// clearance, emergency activations, compute; with the guidance note under it.
+// A table shaped like the paper's: method, success % [95 % CI], success % of the solvable
+// trials, collisions/trial, time, path, clearance, emergency activations, compute; with the
+// number of solvable trials and the guidance note under it.
 std::string summary_markdown(const ExperimentSpec& spec, const std::vector<MethodSummary>& summaries);
 
 }  // namespace saferpath::experiment

@@ -3,10 +3,13 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "saferpath/experiment/experiment_spec.h"
+#include "saferpath/observation.h"
+#include "saferpath/pipeline.h"
 #include "saferpath/stage_timings.h"
 
 namespace saferpath::experiment {
@@ -18,6 +21,7 @@ struct TrialRecord {
   int trial = 0;
   std::uint64_t seed = 0;            // the trial seed (world and plugins)
   bool success = false;
+  bool solvable = true;              // a collision-free way to success exists (sim::reachable, 2 cm grid)
   std::string outcome;               // "goal reached", "left region", "timeout", "failed: ..."
   double time = 0.0;                 // simulated seconds until success, or the time limit
   double path_length = 0.0;          // metres
@@ -47,9 +51,14 @@ struct TrialResult {
 // The seed of trial `index` of an experiment with seed `experiment_seed`.
 std::uint64_t trial_seed(std::uint64_t experiment_seed, int index);
 
+// Called after every camera frame of a trial with the observation and what the pipeline made
+// of it (for figures; it must not change the trial).
+using FrameObserver = std::function<void(const Observation&, const FrameReport&)>;
+
 // Runs method `method` of `spec` on trial `index`. Configuration problems throw; run-time
-// failures of stages are part of the result (the pipeline stops the robot).
+// failures of stages are part of the result (the pipeline stops the robot). `on_frame`, when
+// set, sees every frame.
 TrialResult run_trial(const ExperimentSpec& spec, std::size_t method, int index, const PluginRegistry& registry,
-                      const Logger& logger);
+                      const Logger& logger, const FrameObserver& on_frame = {});
 
 }  // namespace saferpath::experiment
