@@ -219,11 +219,13 @@ def main() -> int:
     sizes = {}
     for root, _, files in os.walk(args.out):
         for f in sorted(files):
-            p = os.path.join(root, f)
-            sizes[os.path.relpath(p, args.out)] = os.path.getsize(p)
-    write_json(os.path.join(args.out, "checks.json"),
-               {"versions": versions(), "tolerance": TOLERANCE, "checks": report, "all_passed": ok,
-                "bytes": dict(sorted(sizes.items()))})
+            rel = os.path.relpath(os.path.join(root, f), args.out)
+            if rel not in ("README.md", "checks.json"):
+                sizes[rel] = os.path.getsize(os.path.join(root, f))
+    with open(os.path.join(args.out, "checks.json"), "w") as f:
+        json.dump({"versions": versions(), "tolerance": TOLERANCE, "checks": report, "all_passed": ok,
+                   "bytes": dict(sorted(sizes.items()))}, f, indent=1)
+        f.write("\n")
     print(f"total fixture bytes: {sum(sizes.values())}; all checks passed: {ok}")
     return 0 if ok else 1
 

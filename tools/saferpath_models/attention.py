@@ -8,6 +8,7 @@ the same packed weight, the scores are a 4-D MatMul, and masking is an additive 
 
 import math
 
+import numpy as np
 import torch
 import torch.nn as nn
 import torch.nn.functional as F
@@ -103,5 +104,8 @@ class PositionalEncoding(nn.Module):
         self.register_buffer("pos_enc", sinusoidal_position_table(d_model, max_seq_len))
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        """Returns x + table[:, :S]."""
-        return x + self.pos_enc[:, :int(x.shape[1]), :]
+        """Returns x + table[:, :S], the table repeated over the batch in the graph (OpenCV 4.6 cannot
+        broadcast a (1, S, D) constant over a larger batch)."""
+        batch, seq = int(x.shape[0]), int(x.shape[1])
+        table = np.tile(self.pos_enc[:, :seq, :].detach().numpy(), (batch, 1, 1))
+        return x + torch.from_numpy(table)  # from numpy: a constant of the traced graph
