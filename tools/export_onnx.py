@@ -179,7 +179,7 @@ def export_model(name: str, args) -> bool:
     if name in ("gnm", "vint"):
         spec = graphs.nav_spec(parts["model"], cfg, rng)
         if args.random_weights:
-            weights.calibrate_batchnorm_(parts["model"], graphs.example_tensors(spec))
+            weights.calibrate_batchnorm_(parts["model"], graphs.calibration_batch(spec))
         ok = run_spec(spec, folder, refs.get("model"), args, report, name)
     elif name == "nomad":
         for spec in graphs.nomad_specs(parts, cfg, rng, args.encoder_batch, args.num_samples):

@@ -93,7 +93,7 @@ def make_nav(name: str, out: str, image_dir: str, report: dict) -> bool:
     os.makedirs(folder, exist_ok=True)
     rng = np.random.RandomState(SEED)
     spec = graphs.nav_spec(parts["model"], cfg, rng)
-    weights.calibrate_batchnorm_(parts["model"], graphs.example_tensors(spec))
+    weights.calibrate_batchnorm_(parts["model"], graphs.calibration_batch(spec))
     ok = verify_all([spec], folder, report, name)
     g = golden.nav_golden(parts["model"], cfg, image_dir, FRAMES, "goal.png", os.path.join(folder, "model.onnx"))
     keys = ["image_size", "context_size", "len_traj_pred", "learn_angle", "obs_encoding_size"]

@@ -103,6 +103,12 @@ def example_tensors(spec: GraphSpec) -> List[torch.Tensor]:
     return [torch.from_numpy(spec.cases[0][n]) for n in spec.input_names]
 
 
+def calibration_batch(spec: GraphSpec, count: int = 8, seed: int = 0) -> List[torch.Tensor]:
+    """``count`` random N(0, 1) samples per input, batched (for BatchNorm calibration of random weights)."""
+    rng = np.random.RandomState(seed)
+    return [torch.from_numpy(random_image_batch(rng, (count,) + tuple(shape[1:]))) for _, shape in spec.inputs]
+
+
 def torch_forward(module: nn.Module, spec: GraphSpec, case: Case) -> List[np.ndarray]:
     """Runs ``module`` on a case (no grad) and returns its outputs as float32 arrays."""
     with torch.no_grad():

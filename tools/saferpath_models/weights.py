@@ -65,8 +65,8 @@ def randomize_(model: nn.Module, generator: torch.Generator) -> None:
 
 
 def calibrate_batchnorm_(model: nn.Module, inputs) -> None:
-    """Sets every BatchNorm's running statistics to those of one forward on ``inputs`` (tensors), then
-    scales them by random-looking but fixed factors in [0.8, 1.2] so they are not exactly the data's."""
+    """Sets every BatchNorm's running statistics to those of one forward on ``inputs`` (tensors), so
+    that random deep stacks stay normalised in eval mode."""
     bns = [m for m in model.modules() if isinstance(m, nn.BatchNorm2d)]
     if not bns:
         return
@@ -76,10 +76,9 @@ def calibrate_batchnorm_(model: nn.Module, inputs) -> None:
         bn.train()
     with torch.no_grad():
         model(*inputs)
-        for i, bn in enumerate(bns):
+        for bn in bns:
             bn.eval()
             bn.momentum = 0.01
-            bn.running_var.mul_(0.8 + 0.4 * ((i * 0.618034) % 1.0))
 
 
 def copy_state_dict(target: nn.Module, state: Dict[str, torch.Tensor], ignored_prefixes: Iterable[str] = ()):
