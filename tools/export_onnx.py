@@ -78,6 +78,8 @@ def parse_args(argv):
     p.add_argument("--rtol", type=float, default=1e-5, help="relative tolerance (default: %(default)s)")
     p.add_argument("--no-timing", action="store_true", help="random-weight mode: skip the timings")
     p.add_argument("--timing-runs", type=int, default=20, help="timed forwards per measurement (default: %(default)s)")
+    p.add_argument("--wait-idle", type=float, default=0.0,
+                   help="before each measurement wait up to this many seconds for >= 90%% idle CPU (default: 0)")
     p.add_argument("--time-budget", type=float, default=40.0,
                    help="seconds per measurement; fewer runs (at least 5) for slow graphs (default: %(default)s)")
     args = p.parse_args(argv)
@@ -109,8 +111,12 @@ def timings(spec, path: str, args) -> dict:
     inputs = spec.cases[0]
     result = {"runs": runs}
     for threads in (1, 2):
-        result[f"pytorch_ms_{threads}t"] = timing.torch_median_ms(spec, threads, runs)
-        result[f"opencv_ms_{threads}t"] = cv_check.median_ms(path, inputs, spec.output_names, threads, runs)
+        for engine in ("pytorch", "opencv"):
+            idle = timing.wait_for_idle(args.wait_idle) if args.wait_idle > 0 else timing.idle_fraction(0.2)
+            result[f"cpu_idle_before_{engine}_{threads}t"] = round(idle, 3)
+            result[f"{engine}_ms_{threads}t"] = (
+                timing.torch_median_ms(spec, threads, runs) if engine == "pytorch"
+                else cv_check.median_ms(path, inputs, spec.output_names, threads, runs))
     return result
 
 
@@ -130,9 +136,10 @@ def run_spec(spec, folder: str, reference, args, report: dict, label: str) -> bo
     if args.random_weights and not args.no_timing:
         entry["timing"] = timings(spec, path, args)
         t = entry["timing"]
+        busy = min(v for k, v in t.items() if k.startswith("cpu_idle")) < 0.9
         print(f"  per forward (median of {t['runs']}): PyTorch {t['pytorch_ms_1t']:.2f} ms (1 thread), "
-              f"{t['pytorch_ms_2t']:.2f} ms (2 threads); OpenCV {t['opencv_ms_1t']:.2f} / {t['opencv_ms_2t']:.2f} ms",
-              flush=True)
+              f"{t['pytorch_ms_2t']:.2f} ms (2 threads); OpenCV {t['opencv_ms_1t']:.2f} / {t['opencv_ms_2t']:.2f} ms"
+              f"{'  [CPU was busy with other work: timings unreliable]' if busy else ''}", flush=True)
     report[spec.file] = entry
     return v.passed
 
