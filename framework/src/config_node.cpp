@@ -83,6 +83,13 @@ std::string ConfigNode::summary() const {
 
 ConfigNode merge_config(ConfigNode base, const ConfigNode& overlay) {
   if (!base.is_map() || !overlay.is_map()) return overlay;
+  // A plugin section that names another plugin replaces the base section: the base's
+  // parameters belong to a different plugin.
+  const ConfigNode* base_plugin = base.find("plugin");
+  const ConfigNode* overlay_plugin = overlay.find("plugin");
+  if (base_plugin && overlay_plugin && base_plugin->is_scalar() && overlay_plugin->is_scalar() &&
+      base_plugin->text() != overlay_plugin->text())
+    return overlay;
   for (const ConfigNode::Entry& e : overlay.entries()) {
     ConfigNode* existing = base.find(e.key);
     if (existing != nullptr && existing->is_map() && e.value.is_map()) {

@@ -50,6 +50,20 @@ TEST(ConfigLoader, ExtendsDeepMergesLaterWinsListsReplace) {
   EXPECT_NE(at(n, "keep").location().file.find("base.yaml"), std::string::npos);
 }
 
+TEST(ConfigLoader, APluginSectionNamingAnotherPluginReplacesInsteadOfMerging) {
+  TempDir dir;
+  dir.write("base.yaml", "refiner: {plugin: mp_sves, particles: 4, threshold: -0.1}\ntracker: {plugin: mpc, horizon: 10}\n");
+  const std::string top =
+      dir.write("top.yaml", "extends: base.yaml\nrefiner: {plugin: ipopt, threshold: -0.2}\ntracker: {plugin: mpc, dt: 0.2}\n");
+  const ConfigNode n = ConfigLoader().load_file(top);
+  EXPECT_EQ(at(n, "refiner.plugin").text(), "ipopt");
+  EXPECT_EQ(at(n, "refiner.threshold").text(), "-0.2");
+  EXPECT_EQ(n.find("refiner")->find("particles"), nullptr);  // an mp_sves parameter: gone
+  // The same plugin merges as usual.
+  EXPECT_EQ(at(n, "tracker.horizon").text(), "10");
+  EXPECT_EQ(at(n, "tracker.dt").text(), "0.2");
+}
+
 TEST(ConfigLoader, ExtendsListMergesInOrderAndNestedExtendsIsRelativeToItsFile) {
   TempDir dir;
   dir.write("robots/r.yaml", "name: r\nspeed: 1\n");

@@ -13,9 +13,9 @@ robot: {extends: ../../robots/turtlebot3_pitched.yaml}
 scene: {extends: ../../scenes/narrow_corridors.yaml}
 mission: {start: [0.0, 0.0, 0.0], goal: [9.5, 0.0], goal_tolerance: 0.3, success: goal}
 methods:
-  saferpath: {label: SaferPath, extends: ../../methods/saferpath.yaml,
+  saferpath: {label: SaferPath, extends: ../../methods/saferpath_narrow.yaml,
               pipeline: {guidance: &guidance {plugin: route, waypoints: 8, spacing: 0.25, clearance_margin: 0.03, max_iterations: 20000, planning_time: 60}}}
-  wo_tsm: {label: "w/o TSM", extends: ../../methods/saferpath.yaml, pipeline: {guidance: *guidance, mapper: none}}
-  wo_mp_sves: {label: "w/o MP-SVES (Ipopt)", extends: ../../methods/saferpath.yaml,
-               pipeline: {guidance: *guidance, refiner: ipopt}, latency: {model: measured}}
-  wo_em: {label: "w/o Em", extends: ../../methods/saferpath.yaml, pipeline: {guidance: *guidance, supervisor: passthrough}}
+  wo_tsm: {label: "w/o TSM", extends: ../../methods/saferpath_narrow.yaml, pipeline: {guidance: *guidance, mapper: none}}
+  wo_mp_sves: {label: "w/o MP-SVES (Ipopt)", extends: ../../methods/saferpath_narrow.yaml,
+               pipeline: {guidance: *guidance, refiner: {plugin: ipopt, threshold: -0.1, tube_width: 0.3}}, latency: {model: measured}}
+  wo_em: {label: "w/o Em", extends: ../../methods/saferpath_narrow.yaml, pipeline: {guidance: *guidance, supervisor: passthrough}}

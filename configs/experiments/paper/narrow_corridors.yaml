@@ -11,4 +11,4 @@ mission: {start: [0.0, 0.0, 0.0], goal: [9.5, 0.0], goal_tolerance: 0.3, success
 methods:
   baseline: {label: "Baseline (guidance + PD)", extends: ../../methods/baseline.yaml,
              pipeline: {guidance: &guidance {plugin: route, waypoints: 8, spacing: 0.25, clearance_margin: 0.03, max_iterations: 20000, planning_time: 60}}}
-  saferpath: {label: SaferPath, extends: ../../methods/saferpath.yaml, pipeline: {guidance: *guidance}}
+  saferpath: {label: SaferPath, extends: ../../methods/saferpath_narrow.yaml, pipeline: {guidance: *guidance}}

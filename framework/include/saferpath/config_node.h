@@ -91,7 +91,9 @@ class ConfigLoader {
   static void apply_overrides(ConfigNode& root, const std::vector<std::string>& assignments);
 };
 
-// Deep merge: `overlay` onto `base` (maps merge recursively, everything else replaces).
+// Deep merge: `overlay` onto `base` (maps merge recursively, everything else replaces). Two
+// maps whose `plugin:` scalars differ do not merge: the overlay replaces the base (a stage
+// switched to another plugin keeps none of the old plugin's parameters).
 ConfigNode merge_config(ConfigNode base, const ConfigNode& overlay);
 
 // Writes a node tree as YAML text (block style, keys in order).

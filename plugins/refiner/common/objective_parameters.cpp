@@ -31,6 +31,10 @@ void add_scaling_objective_parameters(ParameterSchema& s) {
   s.add_double("regularization_weight", 0.0, "lambda_r: weight of ||W - I||^2").at_least(0);
   s.add_double("smoothness_weight", 0.0, "Weight of the summed squared segment lengths (official: 5)").at_least(0);
   s.add_double("penalty_weight", 100.0, "Weight of the summed constraint violations max(0, S - delta)").at_least(0);
+  s.add_doubles("scale_bounds", {0.2, 3.0, -3.0, 3.0},
+                "Box bounds [w_x min, w_x max, w_y min, w_y max]; w_x >= 0.2 keeps a 'feasible' answer from being a "
+                "trajectory shrunk to a standstill, which would never trigger the emergency indicator")
+      .length(4, 4);
   add_tube_parameters(s);
 }
 

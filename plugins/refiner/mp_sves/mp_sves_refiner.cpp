@@ -31,7 +31,6 @@ class MpSvesRefiner final : public Refiner {
     s.add_double("initial_spread", 0.3, "Distance of particles 2..P from the start on a circle").at_least(0);
     s.add_double("min_variance", 1e-6, "Lower bound of the covariance eigenvalues").greater_than(0);
     s.add_double("max_variance", 1.0, "Upper bound of the covariance eigenvalues").greater_than(0);
-    s.add_doubles("scale_bounds", {0.0, 3.0, -3.0, 3.0}, "Box bounds [w_x min, w_x max, w_y min, w_y max]").length(4, 4);
     s.add_enum("best_over", "all_iterations", {"all_iterations", "last_iteration"},
                "Which samples the best feasible one is chosen from (official: last_iteration)");
     s.add_bool("evaluate_means", true, "Also evaluate each particle's starting mean (W = I when not warm-started)");

@@ -62,7 +62,6 @@ class NloptRefiner final : public Refiner {
     s.add_double("max_time", 0.05, "Wall-time limit per frame (0 = none)").unit("s").at_least(0);
     s.add_double("xtol_rel", 1e-4, "Relative tolerance on W").greater_than(0);
     s.add_double("initial_step", 0.2, "Initial step of the local algorithms").greater_than(0);
-    s.add_doubles("scale_bounds", {0.0, 3.0, -3.0, 3.0}, "Box bounds [w_x min, w_x max, w_y min, w_y max]").length(4, 4);
     s.add_bool("warm_start", true, "Start from the previous frame's solution");
     s.add_bool("verify", true, "Accept a solution only if an independent dense tube check passes");
     add_scaling_objective_parameters(s);
