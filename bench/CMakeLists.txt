@@ -36,3 +36,8 @@ saferpath_add_benchmark(bench_refiners SOURCES refiner_bench.cpp LINK opencv_img
 
 # Simulator: rendering, clearance, physics step.
 saferpath_add_benchmark(bench_sim SOURCES sim_bench.cpp LINK saferpath::sim)
+
+# Closed loop: whole trials (render + pipeline + physics), simulated seconds per wall second.
+saferpath_add_benchmark(bench_closed_loop SOURCES closed_loop_bench.cpp LINK saferpath::experiment
+  DEPENDS saferpath_guidance_route saferpath_mapper_tsm saferpath_depth_sim_depth saferpath_refiner_mp_sves
+          saferpath_supervisor_emergency_indicator saferpath_tracker_mpc saferpath_tracker_pd)

@@ -11,6 +11,7 @@ add_library(saferpath_core SHARED
   src/frame_overlay.cpp
   src/geometry.cpp
   src/interfaces.cpp
+  src/ipopt_lock.cpp
   src/logger.cpp
   src/parameters.cpp
   src/pipeline.cpp

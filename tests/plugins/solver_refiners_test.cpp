@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 #include "../support/plugin_factory.h"
 #include "analytic_fields.h"
@@ -58,6 +59,31 @@ TEST_P(SolverRefiners, FeasibleOnTheHalfPlaneCase) {
     still += std::pow(norm(guidance.poses[k].position()), 2);
   }
   EXPECT_LT(error, still) << out.brief_report();
+}
+
+TEST_P(SolverRefiners, ConcurrentSolvesFromTwoThreadsGiveTheSameAnswers) {
+  // Parallel trials run two refiners at once. Ipopt's MUMPS is not thread-safe (without the
+  // process-wide lock this crashed); every refiner must give what it gives alone.
+  const test::HalfPlaneField field(-0.5, 0.5);
+  const Trajectory guidance = curving_right();
+  const Refinement alone = make(GetParam())->refine({guidance, field, state_});
+  std::vector<Refinement> results(2 * 20);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 2; ++t)
+    threads.emplace_back([&, t] {
+      auto r = make(GetParam());
+      for (int i = 0; i < 20; ++i) {
+        r->reset();
+        results[static_cast<std::size_t>(t * 20 + i)] = r->refine({guidance, field, state_});
+      }
+    });
+  for (std::thread& t : threads) t.join();
+  for (const Refinement& r : results) {
+    EXPECT_EQ(r.feasible, alone.feasible);
+    EXPECT_EQ(r.parameters, alone.parameters);
+    ASSERT_EQ(r.trajectory.size(), alone.trajectory.size());
+    for (std::size_t k = 0; k < r.trajectory.size(); ++k) EXPECT_EQ(r.trajectory.poses[k].y, alone.trajectory.poses[k].y);
+  }
 }
 
 TEST_P(SolverRefiners, BlockedEverywhereIsReportedInfeasible) {

@@ -5,9 +5,11 @@
 #include <coin/IpSolveStatistics.hpp>
 
 #include <cmath>
+#include <mutex>
 
 #include "objective_parameters.h"
 #include "safety_nlp.h"
+#include "saferpath/ipopt_lock.h"
 #include "saferpath/plugin.h"
 #include "saferpath/refiner.h"
 
@@ -73,7 +75,11 @@ class IpoptRefiner final : public Refiner {
     const std::size_t horizon = guidance.size() - 1;
     const std::vector<double> start = initial_controls(guidance, horizon);
     Ipopt::SmartPtr<SafetyNlp> nlp = new SafetyNlp(guidance, request.field, settings_, start);
-    const Ipopt::ApplicationReturnStatus status = app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
+    Ipopt::ApplicationReturnStatus status;
+    {
+      const std::lock_guard<std::mutex> lock(ipopt_mutex());  // MUMPS is not thread-safe
+      status = app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
+    }
     out.evaluations = nlp->lookups();
     if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app_->Statistics(); Ipopt::IsValid(stats)) {
       out.iterations = stats->IterationCount();

@@ -83,7 +83,10 @@ class NloptRefiner final : public Refiner {
       p.fail("scale_bounds", "each minimum must be below its maximum");
   }
 
-  void reset() override { previous_.reset(); }
+  void reset() override {
+    previous_.reset();
+    frames_ = 0;  // a reset episode draws the same ISRES seeds again
+  }
 
   Refinement refine(const RefinementRequest& request) override {
     ScalingObjective objective(request.guidance, request.field, objective_);

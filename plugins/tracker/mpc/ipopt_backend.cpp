@@ -6,8 +6,10 @@
 #include <coin/IpTNLP.hpp>
 
 #include <algorithm>
+#include <mutex>
 
 #include "mpc_solver.h"
+#include "saferpath/ipopt_lock.h"
 
 namespace saferpath::mpc {
 namespace {
@@ -146,7 +148,11 @@ class IpoptSolver final : public MpcSolver {
       return report;
     }
     Ipopt::SmartPtr<ShootingNlp> nlp = new ShootingNlp(problem, u);
-    const Ipopt::ApplicationReturnStatus app_status = app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
+    Ipopt::ApplicationReturnStatus app_status;
+    {
+      const std::lock_guard<std::mutex> lock(ipopt_mutex());  // MUMPS is not thread-safe
+      app_status = app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
+    }
     if (!nlp->finalized() || nlp->solution().size() != u.size()) {
       report.message = "Ipopt returned status " + std::to_string(static_cast<int>(app_status)) + " without a solution";
       return report;
