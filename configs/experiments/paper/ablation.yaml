@@ -1,7 +1,9 @@
 # Paper ablation: narrow corridors with the full method and one module removed at a time.
 #   w/o TSM     mapper: none (everything free: the refiner sees no obstacle)
 #   w/o MP-SVES refiner: ipopt (all constraints in a conventional NLP), with its measured
-#               compute time delaying its commands, as on hardware
+#               compute time delaying its commands, as on hardware; the same threshold and
+#               tube as SaferPath, and the real-time budget of a 2 Hz planner (0.25 s CPU, 50
+#               iterations per frame; unlimited, one trial takes ~5 min here and the suite hours)
 #   w/o Em      supervisor: passthrough (infeasible refinements are executed anyway)
 name: ablation
 description: "Ablation on the narrow corridors: SaferPath without TSM, without MP-SVES (Ipopt), without the Emergency Indicator."
@@ -17,5 +19,5 @@ methods:
               pipeline: {guidance: &guidance {plugin: route, waypoints: 8, spacing: 0.25, clearance_margin: 0.03, max_iterations: 20000, planning_time: 60}}}
   wo_tsm: {label: "w/o TSM", extends: ../../methods/saferpath_narrow.yaml, pipeline: {guidance: *guidance, mapper: none}}
   wo_mp_sves: {label: "w/o MP-SVES (Ipopt)", extends: ../../methods/saferpath_narrow.yaml,
-               pipeline: {guidance: *guidance, refiner: {plugin: ipopt, threshold: -0.1, tube_width: 0.3}}, latency: {model: measured}}
+               pipeline: {guidance: *guidance, refiner: {plugin: ipopt, threshold: -0.1, tube_width: 0.3, max_cpu_time: 0.25, max_iterations: 50}}, latency: {model: measured}}
   wo_em: {label: "w/o Em", extends: ../../methods/saferpath_narrow.yaml, pipeline: {guidance: *guidance, supervisor: passthrough}}
