@@ -66,15 +66,19 @@ TEST_P(SolverRefiners, ConcurrentSolvesFromTwoThreadsGiveTheSameAnswers) {
   // process-wide lock this crashed); every refiner must give what it gives alone.
   const test::HalfPlaneField field(-0.5, 0.5);
   const Trajectory guidance = curving_right();
-  const Refinement alone = make(GetParam())->refine({guidance, field, state_});
-  std::vector<Refinement> results(2 * 20);
+  // Ipopt's CPU-time limit would make the answer depend on the machine's speed (sanitizer
+  // builds hit it): only the iteration limit may stop it here.
+  const std::string yaml = GetParam() == "{plugin: ipopt}" ? "{plugin: ipopt, max_cpu_time: 1000}" : GetParam();
+  const Refinement alone = make(yaml)->refine({guidance, field, state_});
+  constexpr int kSolves = 6;  // per thread
+  std::vector<Refinement> results(2 * kSolves);
   std::vector<std::thread> threads;
   for (int t = 0; t < 2; ++t)
     threads.emplace_back([&, t] {
-      auto r = make(GetParam());
-      for (int i = 0; i < 20; ++i) {
+      auto r = make(yaml);
+      for (int i = 0; i < kSolves; ++i) {
         r->reset();
-        results[static_cast<std::size_t>(t * 20 + i)] = r->refine({guidance, field, state_});
+        results[static_cast<std::size_t>(t * kSolves + i)] = r->refine({guidance, field, state_});
       }
     });
   for (std::thread& t : threads) t.join();

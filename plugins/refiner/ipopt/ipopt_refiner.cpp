@@ -25,7 +25,7 @@ class IpoptRefiner final : public Refiner {
     s.add_double("safety_weight", 50.0, "lambda_s: weight of the summed tube scores").at_least(0);
     s.add_double("control_weight", 0.01, "Weight of |u|^2 (keeps the problem well posed)").at_least(0);
     s.add_int("max_iterations", 100, "Ipopt iteration limit per frame").range(1, 100000);
-    s.add_double("max_cpu_time", 1.0, "Ipopt CPU-time limit per frame").unit("s").greater_than(0);
+    s.add_double("max_cpu_time", 1.0, "Ipopt CPU-time limit per frame (when it binds, the answer depends on the machine's speed)").unit("s").greater_than(0);
     s.add_double("tolerance", 1e-4, "Ipopt convergence tolerance").greater_than(0);
     s.add_bool("warm_start", true, "Start from the previous solution shifted by one step");
     add_tube_parameters(s);
