@@ -4,7 +4,7 @@
 
 find_package(yaml-cpp 0.7 REQUIRED)
 # Never link ${OpenCV_LIBS}: it drags in hundreds of shared objects. Link modules by name.
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d imgcodecs dnn videoio)
 find_package(Threads REQUIRED)
 
 add_library(saferpath_opencv INTERFACE)

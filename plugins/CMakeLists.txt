@@ -3,9 +3,13 @@
 # (build/lib/saferpath/plugins).
 set(SAFERPATH_PLUGIN_FOLDERS
   depth/sim_depth
+  depth/depth_anything_v2
   guidance/fixed
   guidance/route
   guidance/explore
+  guidance/gnm
+  guidance/vint
+  guidance/nomad
   mapper/none
   mapper/tsm
   refiner/passthrough
@@ -19,6 +23,8 @@ set(SAFERPATH_PLUGIN_FOLDERS
 )
 # Code shared by several refiner plugins (a static library, not a plugin).
 add_subdirectory(refiner/common)
+# Code shared by the learned-model plugins (gnm, vint, nomad, depth_anything_v2).
+add_subdirectory(models_common)
 
 foreach(folder IN LISTS SAFERPATH_PLUGIN_FOLDERS)
   add_subdirectory(${folder})

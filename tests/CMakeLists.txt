@@ -93,3 +93,16 @@ add_dependencies(experiment_tests saferpath_guidance_fixed saferpath_mapper_tsm 
 saferpath_add_test(guidance_tests LABELS core SOURCES plugins/route_guidance_test.cpp plugins/explore_guidance_test.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/route_planner.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/ompl_log_router.cpp LINK saferpath::sim saferpath_ompl)
 target_include_directories(guidance_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/guidance/route)
 add_dependencies(guidance_tests saferpath_guidance_route saferpath_guidance_explore)
+
+# Learned models (gnm, vint, nomad, depth_anything_v2): their shared code and internals compiled
+# in directly, the plugins through the registry, against the committed xtiny fixtures.
+set(_nomad ${PROJECT_SOURCE_DIR}/plugins/guidance/nomad)
+set(_dav2 ${PROJECT_SOURCE_DIR}/plugins/depth/depth_anything_v2)
+saferpath_add_test(models_tests LABELS core
+  SOURCES models/ddpm_test.cpp models/topomap_test.cpp models/preprocessing_test.cpp
+          ${_nomad}/ddpm.cpp ${_nomad}/nomad_model.cpp
+          ${_dav2}/network_input_size.cpp ${_dav2}/depth_anything_network.cpp
+  LINK saferpath_models_common opencv_imgcodecs)
+target_include_directories(models_tests PRIVATE ${_nomad} ${_dav2})
+add_dependencies(models_tests saferpath_guidance_gnm saferpath_guidance_vint saferpath_guidance_nomad
+                 saferpath_depth_depth_anything_v2)

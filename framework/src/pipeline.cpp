@@ -7,6 +7,7 @@
 
 #include "saferpath/plugin_registry.h"
 #include "saferpath/random.h"
+#include "saferpath/tube.h"
 
 namespace saferpath {
 namespace {
@@ -148,6 +149,24 @@ const FrameReport& Pipeline::on_frame(const Observation& observation) {
   if (!r.field) {
     fail_frame("mapper", "returned no score field");
     return finish();
+  }
+
+  // 2b. The guidance may ask for its safest sample on this field.
+  if (r.guidance.sample_choice == Guidance::SampleChoice::kSafest && !r.guidance.samples.empty()) {
+    for (Trajectory& sample : r.guidance.samples) {
+      if (sample.frame != Frame::kRobot) {
+        fail_frame("guidance", "samples must be in the robot frame at capture");
+        return finish();
+      }
+      sample.capture_pose = capture;
+    }
+    const int best = safest_trajectory(r.guidance.samples, *r.field, robot_->width);
+    if (best < 0) {
+      fail_frame("guidance", "no finite sample to choose the safest from");
+      return finish();
+    }
+    guide = r.guidance.samples[static_cast<std::size_t>(best)];
+    r.guidance.chosen_sample = best;
   }
 
   // 3. Refinement.

@@ -87,4 +87,21 @@ TubeCheck check_tube(const Trajectory& trajectory, const ScoreField& field, doub
   return result;
 }
 
+int safest_trajectory(const std::vector<Trajectory>& candidates, const ScoreField& field, double width,
+                      double threshold) {
+  int best = -1;
+  TubeCheck best_check;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const Trajectory& c = candidates[i];
+    if (c.empty() || !c.is_finite()) continue;
+    const TubeCheck check = check_tube(c, field, width, threshold);
+    if (best < 0 || check.max_score < best_check.max_score ||
+        (check.max_score == best_check.max_score && check.violations < best_check.violations)) {
+      best = static_cast<int>(i);
+      best_check = check;
+    }
+  }
+  return best;
+}
+
 }  // namespace saferpath

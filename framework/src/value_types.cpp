@@ -17,6 +17,14 @@ const char* to_string(Guidance::Status status) {
   return "?";
 }
 
+const char* to_string(Guidance::SampleChoice choice) {
+  switch (choice) {
+    case Guidance::SampleChoice::kAsProposed: return "as_proposed";
+    case Guidance::SampleChoice::kSafest: return "safest";
+  }
+  return "?";
+}
+
 std::string Refinement::brief_report() const {
   std::ostringstream out;
   out << (feasible ? "feasible" : "infeasible") << " status=" << (status.empty() ? "-" : status)

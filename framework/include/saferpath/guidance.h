@@ -16,14 +16,25 @@ struct Guidance {
     kFailed,      // the source failed; `message` says why
   };
 
+  // How the pipeline chooses the trajectory it refines among `samples`.
+  enum class SampleChoice {
+    kAsProposed,  // `trajectory` as proposed
+    kSafest,      // once the frame's score field exists and before refinement, the pipeline
+                  // replaces `trajectory` by the sample whose safety tube scores lowest on it
+                  // (safest_trajectory() in tube.h, the robot's width) and sets chosen_sample
+  };
+
   Status status = Status::kOk;
   Trajectory trajectory;            // frame kRobot, first pose at (or near) the origin
   std::vector<Trajectory> samples;  // optional alternatives (e.g. NoMaD samples), same frame
+  SampleChoice sample_choice = SampleChoice::kAsProposed;
+  int chosen_sample = -1;           // index in `samples` of `trajectory`; -1 = none of them
   bool goal_reached = false;        // the source believes the goal has been reached
   std::string source;               // plugin name, filled by the pipeline
   std::string message;              // human-readable detail
 };
 
 const char* to_string(Guidance::Status status);
+const char* to_string(Guidance::SampleChoice choice);  // "as_proposed", "safest"
 
 }  // namespace saferpath

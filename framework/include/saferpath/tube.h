@@ -49,4 +49,11 @@ struct TubeCheck {
 TubeCheck check_tube(const Trajectory& trajectory, const ScoreField& field, double width, double threshold,
                      double spacing = 0.02, int lateral_points = 5, std::size_t first_pose = 1);
 
+// The candidate whose check_tube() (with `width`, at the default spacing and lateral points
+// from pose 1) has the lowest maximum score on `field`; ties go to the one with fewer points
+// scoring above `threshold`, then to the lower index. Candidates that are empty or not finite
+// are never chosen. Returns -1 when no candidate can be chosen.
+int safest_trajectory(const std::vector<Trajectory>& candidates, const ScoreField& field, double width,
+                      double threshold = 0.0);
+
 }  // namespace saferpath

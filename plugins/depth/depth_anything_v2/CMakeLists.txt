@@ -1,0 +1,3 @@
+saferpath_add_plugin(saferpath_depth_depth_anything_v2
+  SOURCES depth_anything_v2.cpp depth_anything_network.cpp network_input_size.cpp
+  LINK saferpath_models_common)

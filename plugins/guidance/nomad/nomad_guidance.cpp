@@ -1,0 +1,175 @@
+// `nomad` guidance: NoMaD (goal-masked diffusion policy) through OpenCV DNN — navigation on a
+// topological map, or goal-free exploration with the goal masked. The DDPM sampler runs here in
+// C++ with seeded noise; S samples are returned, the first (official) or the safest on the
+// frame's score field (the pipeline chooses) is refined. docs/algorithms.md, "Learned guidance".
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "action_decoding.h"
+#include "context_queue.h"
+#include "image_tensor.h"
+#include "navigation_parameters.h"
+#include "nomad_model.h"
+#include "saferpath/guidance_source.h"
+#include "saferpath/plugin.h"
+#include "saferpath/random.h"
+#include "topological_map.h"
+#include "topomap_navigator.h"
+
+namespace saferpath {
+namespace {
+
+// Encodes the context against a window of nodes (goal mask 0), keeping each conditioning.
+class NomadWindow final : public models::NodeDistanceModel {
+ public:
+  NomadWindow(nomad::NomadModel& model, const std::vector<cv::Mat>& nodes, const cv::Mat& observation)
+      : model_(model), nodes_(nodes), observation_(observation) {}
+
+  std::vector<double> distances(std::size_t first, std::size_t last) override {
+    conditions_.clear();
+    std::vector<double> out;
+    for (std::size_t i = first; i <= last; ++i) {
+      conditions_.push_back(model_.encode(observation_, nodes_.at(i)));
+      out.push_back(model_.distance(conditions_.back()));
+    }
+    return out;
+  }
+  const std::vector<float>& condition(std::size_t offset) const { return conditions_.at(offset); }
+
+ private:
+  nomad::NomadModel& model_;
+  const std::vector<cv::Mat>& nodes_;
+  const cv::Mat& observation_;
+  std::vector<std::vector<float>> conditions_;
+};
+
+class NomadGuidance final : public GuidanceSource {
+ public:
+  static ParameterSchema schema() {
+    ParameterSchema s;
+    s.add_path("model_dir", "",
+               "Folder with the exported graphs encoder.onnx, unet.onnx and dist.onnx (tools/export_onnx.py; "
+               "docs/models.md)")
+        .required();
+    s.add_enum("mode", "navigate", {"navigate", "explore"},
+               "navigate: follow the topological map (goal mask 0); explore: goal-free (goal mask 1, no topomap)");
+    models::add_input_parameters(s, {96, 96, 3, 8});
+    models::add_topomap_parameters(s, true);
+    s.add_int("num_samples", 8, "S: action samples drawn per frame (the U-Net graph's batch)").range(1, 1024);
+    s.add_int("diffusion_steps", 10, "DDPM timesteps (num_diffusion_iters; squaredcos_cap_v2 schedule)").range(1, 1000);
+    s.add_doubles("action_min", {-2.5, -4.0}, "ACTION_STATS min of the per-step (dx, dy), model units").length(2, 2);
+    s.add_doubles("action_max", {5.0, 4.0}, "ACTION_STATS max of the per-step (dx, dy), model units").length(2, 2);
+    models::add_metric_parameters(s);
+    s.add_enum("sample_choice", "first", {"first", "safest"},
+               "first: refine sample 0 (official); safest: the pipeline refines the sample whose safety tube scores "
+               "lowest on the frame's score field");
+    return s;
+  }
+
+  NomadGuidance(const Parameters& p, const PluginContext& context)
+      : explore_(p.get_enum("mode") == "explore"),
+        safest_(p.get_enum("sample_choice") == "safest"),
+        seed_(context.seed),
+        queue_(static_cast<std::size_t>(p.get_int("context_size")),
+               [size = models::input_size(p)](const cv::Mat& rgb) {
+                 return models::image_planes(rgb, size, models::Resize::kArea);
+               }),
+        metric_(models::metric_settings(p, *context.robot)),
+        logger_(context.logger) {
+    for (int i = 0; i < 2; ++i) {
+      stats_.min[static_cast<std::size_t>(i)] = p.get_doubles("action_min")[static_cast<std::size_t>(i)];
+      stats_.max[static_cast<std::size_t>(i)] = p.get_doubles("action_max")[static_cast<std::size_t>(i)];
+      if (!(stats_.min[static_cast<std::size_t>(i)] < stats_.max[static_cast<std::size_t>(i)]))
+        p.fail("action_max", "must be greater than action_min, element by element");
+    }
+    if (explore_ && p.has("topomap")) p.fail("topomap", "is not used in mode explore (leave it out)");
+    if (!explore_ && !p.has("topomap")) p.fail("mode", "navigate needs a topomap folder (or use mode: explore)");
+    nomad::NomadShape shape;
+    shape.image = models::input_size(p);
+    shape.context = static_cast<std::size_t>(p.get_int("context_size"));
+    shape.waypoints = static_cast<std::size_t>(p.get_int("waypoints"));
+    shape.samples = static_cast<std::size_t>(p.get_int("num_samples"));
+    model_ = std::make_unique<nomad::NomadModel>(p.get_path("model_dir"), shape,
+                                                  static_cast<int>(p.get_int("diffusion_steps")));
+    if (!explore_) {
+      topomap_ = std::make_unique<models::TopologicalMap>(p.get_path("topomap"));
+      for (std::size_t i = 0; i < topomap_->size(); ++i)
+        node_planes_.push_back(models::image_planes(topomap_->node(i), shape.image, models::Resize::kArea));
+      try {
+        navigator_ = std::make_unique<models::TopomapNavigator>(topomap_->size(), models::topomap_settings(p),
+                                                                models::SubgoalRule::kNomad);
+      } catch (const std::invalid_argument& e) {
+        p.fail("goal_node", std::string(e.what()) + " (topomap " + topomap_->folder() + ")");
+      }
+    }
+  }
+
+  void reset() override {
+    queue_.clear();
+    if (navigator_) navigator_->reset();
+  }
+
+  Guidance propose(const Observation& observation) override {
+    Guidance g;
+    queue_.push(observation);
+    if (!queue_.ready()) {
+      g.status = Guidance::Status::kNoGuidance;
+      g.message = "context queue filling (" + std::to_string(queue_.size()) + " of " +
+                  std::to_string(queue_.capacity()) + " frames)";
+      return g;
+    }
+    const cv::Mat stack = models::stack_planes({queue_.frames().begin(), queue_.frames().end()});
+    std::vector<float> condition;
+    std::ostringstream m;
+    if (explore_) {
+      condition = model_->encode(stack, cv::Mat());
+      m << "exploring (goal masked)";
+    } else {
+      NomadWindow window(*model_, node_planes_, stack);
+      const models::TopomapStep step = navigator_->step(window);
+      condition = window.condition(step.subgoal - step.first);
+      g.goal_reached = step.goal_reached;
+      m << "closest node " << step.closest << " of " << navigator_->goal_node() << ", subgoal " << step.subgoal
+        << ", distance " << step.distances[step.nearest - step.first];
+    }
+    // Each frame's noise is its own stream: the same frame gives the same samples whatever came before.
+    nomad::SeededGaussian noise(derive_seed(seed_, "nomad/frame/" + std::to_string(observation.sequence)));
+    const std::vector<float> actions = model_->sample(condition, noise);
+    const std::size_t per_sample = 2 * model_->shape().waypoints;
+    for (std::size_t k = 0; k < model_->shape().samples; ++k) {
+      Trajectory t = models::to_metric(models::decode_nomad(actions.data() + k * per_sample, model_->shape().waypoints,
+                                                            stats_),
+                                       metric_.scale, metric_.dt);
+      t.capture_pose = observation.state.pose;
+      g.samples.push_back(std::move(t));
+    }
+    g.trajectory = g.samples.front();
+    g.chosen_sample = 0;
+    if (safest_) g.sample_choice = Guidance::SampleChoice::kSafest;
+    g.message = m.str();
+    if (logger_.enabled(LogLevel::kDebug)) logger_.debug("frame ", observation.sequence, ": ", g.message);
+    return g;
+  }
+
+ private:
+  bool explore_;
+  bool safest_;
+  std::uint64_t seed_;
+  models::ContextQueue queue_;
+  models::MetricSettings metric_;
+  models::ActionStats stats_;
+  Logger logger_;
+  std::unique_ptr<nomad::NomadModel> model_;
+  std::unique_ptr<models::TopologicalMap> topomap_;
+  std::vector<cv::Mat> node_planes_;
+  std::unique_ptr<models::TopomapNavigator> navigator_;
+};
+
+}  // namespace
+}  // namespace saferpath
+
+SAFERPATH_REGISTER_PLUGIN(saferpath::NomadGuidance, "nomad",
+                          "NoMaD diffusion navigation policy: topological-map navigation or goal-free exploration, "
+                          "S seeded DDPM samples (ONNX via OpenCV DNN)")

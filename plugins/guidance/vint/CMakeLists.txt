@@ -1,0 +1,1 @@
+saferpath_add_plugin(saferpath_guidance_vint SOURCES vint_guidance.cpp LINK saferpath_models_common)

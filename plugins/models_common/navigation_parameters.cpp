@@ -1,0 +1,61 @@
+#include "navigation_parameters.h"
+
+namespace saferpath::models {
+
+void add_input_parameters(ParameterSchema& s, const ModelDefaults& d) {
+  s.add_int("image_width", d.image_width, "Width W of the network's input images (the graph's input shape)")
+      .unit("px").range(1, 4096);
+  s.add_int("image_height", d.image_height, "Height H of the network's input images").unit("px").range(1, 4096);
+  s.add_int("context_size", d.context_size,
+            "Past frames stacked with the current one, oldest first (obs_img has 3 * (context_size + 1) channels)")
+      .range(0, 64);
+  s.add_int("waypoints", d.waypoints, "Waypoints the network predicts (len_traj_pred)").range(1, 256);
+}
+
+cv::Size input_size(const Parameters& p) {
+  return {static_cast<int>(p.get_int("image_width")), static_cast<int>(p.get_int("image_height"))};
+}
+
+void add_topomap_parameters(ParameterSchema& s, bool topomap_optional) {
+  ParameterSpec& topomap =
+      s.add_path("topomap", "", "Folder of the topological map's goal images 0.png ... N.png (node order)");
+  if (topomap_optional) {
+    topomap.optional();
+  } else {
+    topomap.required();
+  }
+  s.add_int("radius", 4, "r: nodes searched around the closest node, [closest - r, closest + r + 1]").range(0, 1000);
+  s.add_double("close_threshold", 3.0,
+               "A node predicted nearer than this is reached: aim at the next one (model's temporal steps)")
+      .at_least(0.0);
+  s.add_int("goal_node", -1, "Goal node index; -1 = the last node").at_least(-1);
+}
+
+TopomapSettings topomap_settings(const Parameters& p) {
+  TopomapSettings t;
+  t.radius = static_cast<std::size_t>(p.get_int("radius"));
+  t.close_threshold = p.get_double("close_threshold");
+  t.goal_node = p.get_int("goal_node");
+  return t;
+}
+
+void add_metric_parameters(ParameterSchema& s) {
+  s.add_double("metric_scale", 0.5,
+               "Metres per model unit (one training waypoint step). 0.5 = the official SaferPath factor, which "
+               "puts the horizon inside the camera's ground view (docs/models.md, \"Metric scale\")")
+      .unit("m").greater_than(0.0);
+  s.add_double("nominal_speed", 0.0,
+               "Time between waypoints dt = metric_scale / nominal_speed (0 = the robot's max linear velocity)")
+      .unit("m/s").at_least(0.0);
+}
+
+MetricSettings metric_settings(const Parameters& p, const RobotDescription& robot) {
+  MetricSettings m;
+  m.scale = p.get_double("metric_scale");
+  const double speed = p.get_double("nominal_speed") > 0.0 ? p.get_double("nominal_speed") : robot.max_linear_velocity;
+  if (!(speed > 0.0)) p.fail("nominal_speed", "must be > 0 when the robot's max_linear_velocity is 0");
+  m.dt = m.scale / speed;
+  return m;
+}
+
+}  // namespace saferpath::models

@@ -1,0 +1,40 @@
+#pragma once
+// The parameters the navigation-model plugins share (gnm, vint, nomad): input images and
+// context, the topological map, and the metric conversion of their outputs.
+
+#include <opencv2/core/types.hpp>
+
+#include "saferpath/parameters.h"
+#include "saferpath/robot_description.h"
+#include "topomap_navigator.h"
+
+namespace saferpath::models {
+
+// Upstream defaults of one model (REFERENCE §G.1).
+struct ModelDefaults {
+  int image_width = 85;
+  int image_height = 64;
+  int context_size = 5;
+  int waypoints = 5;
+};
+
+// image_width, image_height, context_size, waypoints.
+void add_input_parameters(ParameterSchema& schema, const ModelDefaults& defaults);
+cv::Size input_size(const Parameters& parameters);
+
+// topomap (a folder; required unless `topomap_optional`), radius, close_threshold, goal_node.
+void add_topomap_parameters(ParameterSchema& schema, bool topomap_optional);
+TopomapSettings topomap_settings(const Parameters& parameters);
+
+// metric_scale and nominal_speed.
+void add_metric_parameters(ParameterSchema& schema);
+
+// How model units become a robot-frame trajectory.
+struct MetricSettings {
+  double scale = 0.5;  // metres per model unit (one training waypoint step)
+  double dt = 1.0;     // seconds between waypoints: scale / nominal speed
+};
+// nominal_speed 0 means the robot's max_linear_velocity.
+MetricSettings metric_settings(const Parameters& parameters, const RobotDescription& robot);
+
+}  // namespace saferpath::models

@@ -1,0 +1,70 @@
+#pragma once
+// Localisation on a topological map and the choice of the subgoal, as upstream navigate.py
+// does it (REFERENCE §A.3 / §G.7; docs/algorithms.md, "Topological map").
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace saferpath::models {
+
+// The temporal distances a model predicts from the current observation context to nodes of
+// the map. Implemented by each navigation model (and by scripted fakes in tests).
+class NodeDistanceModel {
+ public:
+  virtual ~NodeDistanceModel();
+  // Distances, in the model's temporal steps, from the current context to nodes first ... last
+  // (inclusive), in node order: last - first + 1 values. May throw std::exception.
+  virtual std::vector<double> distances(std::size_t first, std::size_t last) = 0;
+};
+
+// Which upstream rule picks the subgoal from the window's distances.
+enum class SubgoalRule {
+  // NoMaD: closest = start + argmin; subgoal = the next node when d_min < close_threshold.
+  kNomad,
+  // GNM / ViNT: when d_min > close_threshold the closest node is the subgoal; otherwise the
+  // next node is, and it also becomes the closest node.
+  kGnmVint,
+};
+
+struct TopomapSettings {
+  std::size_t radius = 4;        // r: the window is [closest - r, closest + r + 1] within [0, goal]
+  double close_threshold = 3.0;  // temporal steps
+  std::int64_t goal_node = -1;   // -1 = the last node
+};
+
+// What one localisation step found (node indices are absolute).
+struct TopomapStep {
+  std::size_t first = 0, last = 0;  // the window searched, inclusive
+  std::vector<double> distances;    // the model's distances to nodes first ... last
+  std::size_t nearest = 0;          // first + argmin (first minimum)
+  std::size_t subgoal = 0;          // the node whose prediction / conditioning is used
+  std::size_t closest = 0;          // the closest node after the update
+  bool goal_reached = false;        // closest == goal node
+};
+
+// The upstream state machine: starts at node 0; each step searches the window around the
+// closest node, updates it and picks the subgoal. Not thread-safe.
+class TopomapNavigator {
+ public:
+  // Throws std::invalid_argument when node_count is 0 or goal_node is not -1 or in [0, node_count).
+  TopomapNavigator(std::size_t node_count, TopomapSettings settings, SubgoalRule rule);
+
+  // One localisation step with `model`. Throws what the model throws, or std::runtime_error
+  // when it returns the wrong number of (or non-finite) distances; the state is then unchanged.
+  TopomapStep step(NodeDistanceModel& model);
+
+  std::size_t closest_node() const { return closest_; }
+  std::size_t goal_node() const { return goal_; }
+  std::size_t node_count() const { return node_count_; }
+  void reset() { closest_ = 0; }
+
+ private:
+  std::size_t node_count_;
+  TopomapSettings settings_;
+  SubgoalRule rule_;
+  std::size_t goal_;
+  std::size_t closest_ = 0;
+};
+
+}  // namespace saferpath::models

@@ -1,0 +1,98 @@
+#include "waypoint_guidance.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "image_tensor.h"
+
+namespace saferpath::models {
+
+// The distances of the current context to a window of nodes, keeping each node's prediction.
+class WaypointGuidance::WindowModel final : public NodeDistanceModel {
+ public:
+  WindowModel(WaypointNetwork& network, const std::vector<cv::Mat>& nodes, const cv::Mat& observation)
+      : network_(network), nodes_(nodes), observation_(observation) {}
+
+  std::vector<double> distances(std::size_t first, std::size_t last) override {
+    predictions_.clear();
+    std::vector<double> out;
+    for (std::size_t i = first; i <= last; ++i) {
+      predictions_.push_back(network_.predict(observation_, nodes_.at(i)));
+      out.push_back(predictions_.back().distance);
+    }
+    return out;
+  }
+  const WaypointNetwork::Prediction& prediction(std::size_t offset) const { return predictions_.at(offset); }
+
+ private:
+  WaypointNetwork& network_;
+  const std::vector<cv::Mat>& nodes_;
+  const cv::Mat& observation_;
+  std::vector<WaypointNetwork::Prediction> predictions_;
+};
+
+ParameterSchema WaypointGuidance::schema(const ModelDefaults& defaults) {
+  ParameterSchema s;
+  s.add_path("model", "", "ONNX file of the network (tools/export_onnx.py; docs/models.md)").required();
+  add_input_parameters(s, defaults);
+  add_topomap_parameters(s, false);
+  add_metric_parameters(s);
+  s.add_enum("heading", "geometry", {"geometry", "model"},
+             "Waypoint headings: geometry = direction of travel (official SaferPath); model = the network's "
+             "normalised (cos, sin)");
+  return s;
+}
+
+WaypointGuidance::WaypointGuidance(const Parameters& p, const PluginContext& context)
+    : queue_(static_cast<std::size_t>(p.get_int("context_size")),
+             [size = input_size(p)](const cv::Mat& rgb) { return image_planes(rgb, size, Resize::kArea); }),
+      metric_(metric_settings(p, *context.robot)),
+      heading_(p.get_enum("heading") == "model" ? HeadingSource::kModel : HeadingSource::kGeometry),
+      logger_(context.logger) {
+  const cv::Size size = input_size(p);
+  network_ = std::make_unique<WaypointNetwork>(p.get_path("model"), size,
+                                               static_cast<std::size_t>(p.get_int("context_size")),
+                                               static_cast<std::size_t>(p.get_int("waypoints")));
+  topomap_ = std::make_unique<TopologicalMap>(p.get_path("topomap"));
+  for (std::size_t i = 0; i < topomap_->size(); ++i)
+    node_planes_.push_back(image_planes(topomap_->node(i), size, Resize::kArea));
+  try {
+    navigator_ = std::make_unique<TopomapNavigator>(topomap_->size(), topomap_settings(p), SubgoalRule::kGnmVint);
+  } catch (const std::invalid_argument& e) {
+    p.fail("goal_node", std::string(e.what()) + " (topomap " + topomap_->folder() + ")");
+  }
+  logger_.info("model ", network_->path(), "; topomap ", topomap_->folder(), " with ", topomap_->size(),
+               " nodes, goal node ", navigator_->goal_node());
+}
+
+void WaypointGuidance::reset() {
+  queue_.clear();
+  navigator_->reset();
+}
+
+Guidance WaypointGuidance::propose(const Observation& observation) {
+  Guidance g;
+  queue_.push(observation);
+  if (!queue_.ready()) {
+    g.status = Guidance::Status::kNoGuidance;
+    g.message = "context queue filling (" + std::to_string(queue_.size()) + " of " +
+                std::to_string(queue_.capacity()) + " frames)";
+    return g;
+  }
+  const cv::Mat stack = stack_planes({queue_.frames().begin(), queue_.frames().end()});
+  WindowModel window(*network_, node_planes_, stack);
+  const TopomapStep step = navigator_->step(window);
+  const WaypointNetwork::Prediction& chosen = window.prediction(step.subgoal - step.first);
+  g.trajectory = to_metric(decode_gnm_vint(chosen.action.data(), network_->waypoints(), heading_), metric_.scale,
+                           metric_.dt);
+  g.trajectory.capture_pose = observation.state.pose;
+  g.goal_reached = step.goal_reached;
+  std::ostringstream m;
+  m << "closest node " << step.closest << " of " << navigator_->goal_node() << ", subgoal " << step.subgoal
+    << ", distance " << step.distances[step.nearest - step.first];
+  g.message = m.str();
+  if (logger_.enabled(LogLevel::kDebug)) logger_.debug("frame ", observation.sequence, ": ", g.message);
+  return g;
+}
+
+}  // namespace saferpath::models

@@ -1,0 +1,194 @@
+// Topological-map localisation and subgoal choice (upstream rules, REFERENCE §A.3 / §G.7) on a
+// scripted distance model, and the topomap folder's error cases.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "topological_map.h"
+#include "topomap_navigator.h"
+
+namespace saferpath::models {
+namespace {
+
+// Distances from a script: distance(node) for the frame being processed; records windows.
+class ScriptedDistances final : public NodeDistanceModel {
+ public:
+  std::function<double(std::size_t)> distance;
+  std::vector<std::pair<std::size_t, std::size_t>> windows;
+
+  std::vector<double> distances(std::size_t first, std::size_t last) override {
+    windows.emplace_back(first, last);
+    std::vector<double> out;
+    for (std::size_t i = first; i <= last; ++i) out.push_back(distance(i));
+    return out;
+  }
+};
+
+// The robot stands at `position` along the route: distance |node - position| steps (+ offset).
+std::function<double(std::size_t)> at(double position, double offset = 0.0) {
+  return [=](std::size_t node) { return std::abs(static_cast<double>(node) - position) + offset; };
+}
+
+TEST(TopomapNavigator, WindowIsAroundTheClosestNodeAndStopsAtTheGoal) {
+  TopomapNavigator nav(20, {4, 3.0, -1}, SubgoalRule::kNomad);
+  EXPECT_EQ(nav.goal_node(), 19u);
+  ScriptedDistances model;
+  model.distance = at(10.0);  // far from the start: nearest in [0, 5] is node 5
+  TopomapStep s = nav.step(model);
+  EXPECT_EQ(model.windows.back(), std::make_pair(std::size_t{0}, std::size_t{5}));  // [max(0-4,0), min(0+5,19)]
+  EXPECT_EQ(s.closest, 5u);
+  s = nav.step(model);
+  EXPECT_EQ(model.windows.back(), std::make_pair(std::size_t{1}, std::size_t{10}));  // 2r + 2 = 10 candidates
+  EXPECT_EQ(s.closest, 10u);
+  model.distance = at(19.0);
+  nav.step(model);
+  nav.step(model);
+  s = nav.step(model);
+  EXPECT_EQ(model.windows.back().second, 19u);  // never past the goal node
+  EXPECT_EQ(s.closest, 19u);
+  EXPECT_TRUE(s.goal_reached);
+}
+
+TEST(TopomapNavigator, NomadAdvancesTheSubgoalWhenCloseAndStaysOtherwise) {
+  TopomapNavigator nav(6, {4, 3.0, -1}, SubgoalRule::kNomad);
+  ScriptedDistances model;
+  // Far from everything (nearest node 0 at 5 steps): subgoal = the nearest node itself.
+  model.distance = at(0.0, 5.0);
+  TopomapStep s = nav.step(model);
+  EXPECT_EQ(s.nearest, 0u);
+  EXPECT_EQ(s.subgoal, 0u);
+  EXPECT_EQ(s.closest, 0u);
+  EXPECT_FALSE(s.goal_reached);
+  // Close to node 2 (d = 1 < 3): closest 2, subgoal 3.
+  model.distance = at(2.0, 1.0);
+  s = nav.step(model);
+  EXPECT_EQ(s.closest, 2u);
+  EXPECT_EQ(s.subgoal, 3u);
+  // d_min exactly at the threshold is not close for NoMaD (strict <).
+  model.distance = at(3.0, 3.0);
+  s = nav.step(model);
+  EXPECT_EQ(s.closest, 3u);
+  EXPECT_EQ(s.subgoal, 3u);
+  // At the last node the subgoal cannot advance past the window's end; the goal is reached.
+  model.distance = at(5.0);
+  s = nav.step(model);
+  EXPECT_EQ(s.closest, 5u);
+  EXPECT_EQ(s.subgoal, 5u);
+  EXPECT_TRUE(s.goal_reached);
+}
+
+TEST(TopomapNavigator, GnmVintAdvancesTheClosestNodeWhenClose) {
+  TopomapNavigator nav(6, {4, 3.0, -1}, SubgoalRule::kGnmVint);
+  ScriptedDistances model;
+  model.distance = at(0.0, 4.0);  // d_min = 4 > 3: stay, predict toward node 0
+  TopomapStep s = nav.step(model);
+  EXPECT_EQ(s.subgoal, 0u);
+  EXPECT_EQ(s.closest, 0u);
+  model.distance = at(1.0, 3.0);  // d_min = 3: not > 3, so close: aim at 2, closest becomes 2
+  s = nav.step(model);
+  EXPECT_EQ(s.nearest, 1u);
+  EXPECT_EQ(s.subgoal, 2u);
+  EXPECT_EQ(s.closest, 2u);
+  model.distance = at(4.0);  // close to 4: closest 5 = goal
+  s = nav.step(model);
+  EXPECT_EQ(s.subgoal, 5u);
+  EXPECT_EQ(s.closest, 5u);
+  EXPECT_TRUE(s.goal_reached);
+}
+
+TEST(TopomapNavigator, ExplicitGoalNodeBoundsTheWindowAndResetReturnsToNodeZero) {
+  TopomapNavigator nav(10, {2, 3.0, 4}, SubgoalRule::kNomad);
+  ScriptedDistances model;
+  model.distance = at(9.0);  // the robot looks like node 9, but the goal is node 4
+  TopomapStep s = nav.step(model);
+  EXPECT_EQ(s.last, 3u);  // min(0 + 2 + 1, 4)
+  s = nav.step(model);
+  EXPECT_EQ(s.last, 4u);
+  EXPECT_EQ(s.closest, 4u);
+  EXPECT_TRUE(s.goal_reached);
+  nav.reset();
+  EXPECT_EQ(nav.closest_node(), 0u);
+  EXPECT_THROW(TopomapNavigator(10, {2, 3.0, 10}, SubgoalRule::kNomad), std::invalid_argument);
+  EXPECT_THROW(TopomapNavigator(10, {2, 3.0, -2}, SubgoalRule::kNomad), std::invalid_argument);
+  EXPECT_THROW(TopomapNavigator(0, {}, SubgoalRule::kNomad), std::invalid_argument);
+}
+
+TEST(TopomapNavigator, FirstMinimumWinsAndBadModelOutputIsRefused) {
+  TopomapNavigator nav(5, {4, 0.5, -1}, SubgoalRule::kNomad);
+  ScriptedDistances model;
+  model.distance = [](std::size_t node) { return node == 1 || node == 3 ? 1.0 : 9.0; };
+  EXPECT_EQ(nav.step(model).nearest, 1u);  // numpy argmin: the first
+  model.distance = [](std::size_t) { return NAN; };
+  EXPECT_THROW(nav.step(model), std::runtime_error);
+  EXPECT_EQ(nav.closest_node(), 1u);  // unchanged
+}
+
+// --- The topomap folder --------------------------------------------------------------------
+
+class TopomapFolder : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("saferpath_topomap_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  // An image whose red channel (RGB) is `value`.
+  void image(const std::string& name, int value) {
+    cv::Mat bgr(8, 8, CV_8UC3, cv::Scalar(0, 0, value));
+    ASSERT_TRUE(cv::imwrite((dir_ / name).string(), bgr));
+  }
+  std::string error() {
+    try {
+      TopologicalMap map(dir_.string());
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+
+  std::filesystem::path dir_;
+};
+
+TEST_F(TopomapFolder, NodesAreSortedByTheirNumberAndReadAsRgb) {
+  for (int i : {10, 2, 0, 1, 9, 3, 4, 5, 6, 7, 8}) image(std::to_string(i) + ".png", 20 * i);
+  std::ofstream(dir_ / "notes.txt") << "not an image";
+  const TopologicalMap map(dir_.string());
+  ASSERT_EQ(map.size(), 11u);
+  for (std::size_t i = 0; i < map.size(); ++i) EXPECT_EQ(map.node(i).at<cv::Vec3b>(0, 0)[0], 20 * i) << i;  // R first
+}
+
+TEST_F(TopomapFolder, ErrorsNameTheFolderAndTheProblem) {
+  EXPECT_NE(error().find("is empty: no node images"), std::string::npos) << error();
+  image("0.png", 1);
+  image("2.png", 1);
+  EXPECT_NE(error().find("node 1 is missing"), std::string::npos) << error();
+  EXPECT_NE(error().find(dir_.string()), std::string::npos);
+  image("1.png", 1);
+  image("1.jpg", 1);
+  EXPECT_NE(error().find("node 1 has two images"), std::string::npos) << error();
+  std::filesystem::remove(dir_ / "1.jpg");
+  image("start.png", 1);
+  EXPECT_NE(error().find("'start.png' is not named by its node number"), std::string::npos) << error();
+  std::filesystem::remove(dir_ / "start.png");
+  std::ofstream(dir_ / "1.png", std::ios::trunc) << "garbage";
+  EXPECT_NE(error().find("cannot read image"), std::string::npos) << error();
+  EXPECT_THROW(TopologicalMap((dir_ / "missing").string()), std::runtime_error);
+  try {
+    TopologicalMap((dir_ / "missing").string());
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("topomap folder not found: "), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace saferpath::models
