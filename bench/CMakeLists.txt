@@ -41,3 +41,10 @@ saferpath_add_benchmark(bench_sim SOURCES sim_bench.cpp LINK saferpath::sim)
 saferpath_add_benchmark(bench_closed_loop SOURCES closed_loop_bench.cpp LINK saferpath::experiment
   DEPENDS saferpath_guidance_route saferpath_mapper_tsm saferpath_depth_sim_depth saferpath_refiner_mp_sves
           saferpath_supervisor_emergency_indicator saferpath_tracker_mpc saferpath_tracker_pd)
+
+# Learned models: per-forward time of each ONNX graph (1 thread and all threads), NoMaD's whole
+# step, and `sample_choice: safest` against `first` on synthetic obstacle fields.
+saferpath_add_benchmark(bench_models
+  SOURCES models_bench.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/nomad/nomad_model.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/guidance/nomad/ddpm.cpp
+  LINK saferpath_models_common INCLUDE ${PROJECT_SOURCE_DIR}/plugins/guidance/nomad)

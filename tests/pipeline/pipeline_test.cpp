@@ -8,6 +8,8 @@
 #include "saferpath/pipeline.h"
 #include "saferpath/pipeline_document.h"
 #include "saferpath/plugin_registry.h"
+#include "saferpath/tube.h"
+#include "../plugins/analytic_fields.h"
 #include "saferpath/unicycle.h"
 
 namespace saferpath {
@@ -57,6 +59,31 @@ class FaultyTracker : public Tracker {
   std::string mode_;
 };
 
+// Three straight samples at y = 0, +0.5 and -0.8 (sample 0 first as `trajectory`); the
+// `choice` parameter says whether the pipeline should pick the safest.
+class SamplingGuidance : public GuidanceSource {
+ public:
+  explicit SamplingGuidance(bool safest) : safest_(safest) {}
+  Guidance propose(const Observation&) override {
+    Guidance g;
+    for (double y : {0.0, 0.5, -0.8})
+      g.samples.push_back(Trajectory::from_points({{0, 0}, {0.5, y}, {1.0, y}, {1.5, y}, {2.0, y}}, 0.5, Frame::kRobot));
+    g.trajectory = g.samples[0];
+    g.chosen_sample = 0;
+    if (safest_) g.sample_choice = Guidance::SampleChoice::kSafest;
+    return g;
+  }
+  bool safest_;
+};
+
+// A disc obstacle of radius 0.3 m at (1.2, 0) in front of the robot: score falls off over 0.5 m.
+class DiscMapper : public TraversabilityMapper {
+ public:
+  std::shared_ptr<const ScoreField> map(const Observation&) override {
+    return std::make_shared<const test::DiscField>(Point2{1.2, 0.0}, 0.3, 0.5);
+  }
+};
+
 template <class Base, class T>
 PluginInfo faulty(const std::string& name) {
   ParameterSchema s;
@@ -72,6 +99,14 @@ class PipelineTest : public ::testing::Test {
     registry_.add(faulty<GuidanceSource, FaultyGuidance>("faulty"));
     registry_.add(faulty<Refiner, FaultyRefiner>("faulty"));
     registry_.add(faulty<Tracker, FaultyTracker>("faulty"));
+    ParameterSchema sampling;
+    sampling.add_enum("choice", "as_proposed", {"as_proposed", "safest"}, "Sample choice to ask for");
+    registry_.add(PluginInfo{GuidanceSource::kKind, "sampling", "three samples", "", sampling,
+                             [](const Parameters& p, const PluginContext&) {
+                               return std::make_unique<SamplingGuidance>(p.get_enum("choice") == "safest");
+                             }});
+    registry_.add(PluginInfo{TraversabilityMapper::kKind, "disc", "a disc obstacle ahead", "", ParameterSchema{},
+                             [](const Parameters&, const PluginContext&) { return std::make_unique<DiscMapper>(); }});
   }
 
   std::unique_ptr<Pipeline> make(const std::vector<std::string>& overrides) {
@@ -214,6 +249,43 @@ TEST_F(PipelineTest, StaleDecisionsGoalAndMissingGuidanceStop) {
   broken.pose.x = kNaN;
   EXPECT_TRUE(p->on_frame(frame(2.0, broken)).stage_failed);
   EXPECT_EQ(p->on_control(broken).command.v, 0.0);
+}
+
+TEST_F(PipelineTest, SafestSampleIsRefinedWhenTheGuidanceAsksForIt) {
+  RobotState s;
+  s.pose = {1.0, 2.0, 0.3};
+  auto first = make({"pipeline.guidance={plugin: sampling}", "pipeline.mapper=disc"});
+  const FrameReport& a = first->on_frame(frame(0.0, s));
+  ASSERT_FALSE(a.stage_failed) << a.failure;
+  EXPECT_EQ(a.guidance.chosen_sample, 0);
+  EXPECT_DOUBLE_EQ(a.refinement.trajectory.poses.back().y, 0.0);  // through the disc: as proposed
+
+  auto safest = make({"pipeline.guidance={plugin: sampling, choice: safest}", "pipeline.mapper=disc"});
+  const FrameReport& b = safest->on_frame(frame(0.0, s));
+  ASSERT_FALSE(b.stage_failed) << b.failure;
+  // Tube maxima (width 0.3): y = 0 crosses the disc (+1), y = +0.5 comes within 0.35 m of its
+  // centre (score (0.3 - 0.35) / 0.5 = -0.1), y = -0.8 within 0.65 m (-0.7): sample 2.
+  EXPECT_EQ(b.guidance.chosen_sample, 2);
+  EXPECT_EQ(safest_trajectory(b.guidance.samples, test::DiscField({1.2, 0.0}, 0.3, 0.5), 0.3), 2);
+  EXPECT_DOUBLE_EQ(b.refinement.trajectory.poses.back().y, -0.8);
+  EXPECT_DOUBLE_EQ(b.guidance.trajectory.capture_pose.x, 1.0);  // stamped like any guidance
+  EXPECT_DOUBLE_EQ(b.guidance.samples[1].capture_pose.theta, 0.3);
+  EXPECT_EQ(b.decision.action, Decision::Action::kTrack);
+}
+
+TEST(SafestTrajectory, LowestMaximumThenFewestViolationsThenLowestIndex) {
+  const test::HalfPlaneField field(0.0, 1.0);  // obstacle where y < 0, score -y
+  const auto line = [](double y) { return Trajectory::from_points({{0, y}, {1, y}, {2, y}}, 0.5, Frame::kRobot); };
+  EXPECT_EQ(safest_trajectory({line(0.2), line(0.6), line(0.4)}, field, 0.2), 1);
+  EXPECT_EQ(safest_trajectory({line(0.6), line(0.6)}, field, 0.2), 0);  // a tie: the lower index
+  Trajectory broken = line(5.0);
+  broken.poses[1].x = kNaN;
+  EXPECT_EQ(safest_trajectory({broken, line(0.1)}, field, 0.2), 1);  // never a non-finite one
+  EXPECT_EQ(safest_trajectory({}, field, 0.2), -1);
+  // Equal maxima (every point of both is an obstacle, clipped to +1): fewer violations wins.
+  const Trajectory longer = Trajectory::from_points({{0, -3}, {1, -3}, {2, -3}, {3, -3}}, 0.5, Frame::kRobot);
+  const Trajectory shorter = Trajectory::from_points({{0, -3}, {1, -3}}, 0.5, Frame::kRobot);
+  EXPECT_EQ(safest_trajectory({longer, shorter}, field, 0.2), 1);
 }
 
 TEST_F(PipelineTest, ConstructionErrorsNameTheStage) {

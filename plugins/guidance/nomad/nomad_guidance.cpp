@@ -54,7 +54,8 @@ class NomadGuidance final : public GuidanceSource {
                "docs/models.md)")
         .required();
     s.add_enum("mode", "navigate", {"navigate", "explore"},
-               "navigate: follow the topological map (goal mask 0); explore: goal-free (goal mask 1, no topomap)");
+               "navigate: follow the topological map (goal mask 0); explore: goal-free (goal mask 1; a topomap is "
+               "ignored)");
     models::add_input_parameters(s, {96, 96, 3, 8});
     models::add_topomap_parameters(s, true);
     s.add_int("num_samples", 8, "S: action samples drawn per frame (the U-Net graph's batch)").range(1, 1024);
@@ -84,7 +85,7 @@ class NomadGuidance final : public GuidanceSource {
       if (!(stats_.min[static_cast<std::size_t>(i)] < stats_.max[static_cast<std::size_t>(i)]))
         p.fail("action_max", "must be greater than action_min, element by element");
     }
-    if (explore_ && p.has("topomap")) p.fail("topomap", "is not used in mode explore (leave it out)");
+    if (explore_ && p.has("topomap")) logger_.warn("mode explore: the topomap ", p.get_path("topomap"), " is not used");
     if (!explore_ && !p.has("topomap")) p.fail("mode", "navigate needs a topomap folder (or use mode: explore)");
     nomad::NomadShape shape;
     shape.image = models::input_size(p);

@@ -1,0 +1,20 @@
+# GNM on a topological map with the SaferPath safety layer, for a real robot: TSM on
+# Depth-Anything-V2 relative depth, MP-SVES, the emergency indicator and MPC (the method of
+# ../methods/saferpath.yaml with learned depth instead of the simulator's).
+# Needs the exported networks and a recorded topomap (docs/models.md):
+#   models/gnm/model.onnx                  tools/export_onnx.py gnm ...
+#   models/depth_anything_v2/model.onnx    tools/export_onnx.py depth_anything_v2 --input-size 252 ...
+#   topomaps/route/0.png ... N.png         one image per node along the route
+# Without them, running it stops with "model file not found: ... — export it with
+# tools/export_onnx.py (see docs/models.md)". `validate` does not need them.
+extends: ../methods/saferpath.yaml
+robot: {extends: ../robots/turtlebot3.yaml}
+seed: 1
+pipeline:
+  guidance:
+    plugin: gnm
+    model: ../../models/gnm/model.onnx
+    topomap: ../../topomaps/route
+    metric_scale: 0.5     # official SaferPath factor (docs/models.md, "Metric scale")
+  mapper:
+    depth: {plugin: depth_anything_v2, model: ../../models/depth_anything_v2/model.onnx, input_size: 252}
