@@ -96,13 +96,15 @@ add_dependencies(guidance_tests saferpath_guidance_route saferpath_guidance_expl
 
 # Learned models (gnm, vint, nomad, depth_anything_v2): their shared code and internals compiled
 # in directly, the plugins through the registry, against the committed xtiny fixtures.
+find_package(nlohmann_json 3 REQUIRED)  # golden.json files
 set(_nomad ${PROJECT_SOURCE_DIR}/plugins/guidance/nomad)
 set(_dav2 ${PROJECT_SOURCE_DIR}/plugins/depth/depth_anything_v2)
 saferpath_add_test(models_tests LABELS core
   SOURCES models/ddpm_test.cpp models/topomap_test.cpp models/preprocessing_test.cpp
+          models/golden_networks_test.cpp models/model_plugins_test.cpp
           ${_nomad}/ddpm.cpp ${_nomad}/nomad_model.cpp
           ${_dav2}/network_input_size.cpp ${_dav2}/depth_anything_network.cpp
-  LINK saferpath_models_common opencv_imgcodecs)
+  LINK saferpath_models_common opencv_imgcodecs nlohmann_json::nlohmann_json)
 target_include_directories(models_tests PRIVATE ${_nomad} ${_dav2})
 add_dependencies(models_tests saferpath_guidance_gnm saferpath_guidance_vint saferpath_guidance_nomad
                  saferpath_depth_depth_anything_v2)

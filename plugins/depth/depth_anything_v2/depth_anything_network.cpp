@@ -19,17 +19,23 @@ DepthAnythingNetwork::DepthAnythingNetwork(const std::string& path)
                              std::to_string(shape[3]));
 }
 
-cv::Mat DepthAnythingNetwork::estimate(const cv::Mat& rgb) {
+cv::Mat DepthAnythingNetwork::infer_raw(const cv::Mat& rgb) {
   const cv::Mat planes = models::image_planes(rgb, input_size_, models::Resize::kCubic);
   session_.set_input(0, models::stack_planes({planes}));
   const cv::Mat& out = session_.forward()[0];
-  const cv::Mat net(input_size_.height, input_size_.width, CV_32F, const_cast<float*>(out.ptr<float>()));
+  return cv::Mat(input_size_.height, input_size_.width, CV_32F, const_cast<float*>(out.ptr<float>())).clone();
+}
+
+cv::Mat DepthAnythingNetwork::estimate(const cv::Mat& rgb) {
+  const cv::Mat net = infer_raw(rgb);
   cv::Mat depth;
   cv::resize(net, depth, rgb.size(), 0, 0, cv::INTER_LINEAR);
   double lo = 0.0, hi = 0.0;
   cv::minMaxLoc(depth, &lo, &hi);
   if (hi - lo > 0.0) {
-    depth.convertTo(depth, CV_32F, 1.0 / (hi - lo), -lo / (hi - lo));
+    cv::subtract(depth, lo, depth);  // the minimum becomes exactly 0
+    depth.convertTo(depth, CV_32F, 1.0 / (hi - lo));
+    cv::min(depth, 1.0, depth);      // and rounding cannot leave [0, 1]
   } else {
     depth.setTo(0.0f);
   }

@@ -27,6 +27,10 @@ class DepthAnythingNetwork {
   // nearer. Returns CV_32FC1 of the frame's size.
   cv::Mat estimate(const cv::Mat& rgb);
 
+  // The network's raw output for `rgb` (preprocessed as estimate() does): CV_32FC1 of
+  // input_size(), relative inverse depth in the network's own scale.
+  cv::Mat infer_raw(const cv::Mat& rgb);
+
  private:
   models::OnnxSession session_;
   cv::Size input_size_;

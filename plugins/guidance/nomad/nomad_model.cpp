@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <stdexcept>
 
 #include "image_tensor.h"
 
@@ -13,28 +14,17 @@ using models::OnnxSession;
 // epsilon(x_t, t) by the U-Net, the same conditioning for every sample.
 class NomadModel::UnetPredictor final : public NoisePredictor {
  public:
-  UnetPredictor(OnnxSession& unet, const NomadShape& shape, const std::vector<float>& condition) : unet_(unet) {
-    const int s = static_cast<int>(shape.samples), d = static_cast<int>(condition.size());
-    global_cond_.create(s, d, CV_32F);
-    for (int i = 0; i < s; ++i) std::copy(condition.begin(), condition.end(), global_cond_.ptr<float>(i));
-    const int dims[3] = {s, static_cast<int>(shape.waypoints), 2};
-    sample_.create(3, dims, CV_32F);
+  UnetPredictor(NomadModel& model, const std::vector<float>& condition) : model_(model) {
+    for (std::size_t i = 0; i < model.shape_.samples; ++i)
+      global_cond_.insert(global_cond_.end(), condition.begin(), condition.end());
   }
-
   void predict(const std::vector<float>& sample, int timestep, std::vector<float>& noise) override {
-    std::copy(sample.begin(), sample.end(), sample_.ptr<float>());
-    const cv::Mat t(1, 1, CV_32F, cv::Scalar(static_cast<float>(timestep)));
-    unet_.set_input(0, sample_);
-    unet_.set_input(1, t);
-    unet_.set_input(2, global_cond_);
-    const cv::Mat& out = unet_.forward()[0];
-    const float* p = out.ptr<float>();
-    noise.assign(p, p + out.total());
+    noise = model_.predict_noise(sample, timestep, global_cond_);
   }
 
  private:
-  OnnxSession& unet_;
-  cv::Mat global_cond_, sample_;
+  NomadModel& model_;
+  std::vector<float> global_cond_;
 };
 
 NomadModel::NomadModel(const std::string& folder, const NomadShape& shape, int diffusion_steps)
@@ -62,6 +52,22 @@ NomadModel::NomadModel(const std::string& folder, const NomadShape& shape, int d
   zero_goal_ = models::zero_blob({1, 3, h, w});
 }
 
+std::vector<float> NomadModel::predict_noise(const std::vector<float>& sample, int timestep,
+                                             const std::vector<float>& global_cond) {
+  const int s = static_cast<int>(shape_.samples), d = static_cast<int>(condition_size_);
+  const int dims[3] = {s, static_cast<int>(shape_.waypoints), 2};
+  if (sample.size() != static_cast<std::size_t>(dims[0] * dims[1] * 2) ||
+      global_cond.size() != static_cast<std::size_t>(s * d))
+    throw std::invalid_argument("NoMaD U-Net: sample or global_cond of the wrong size");
+  // Views of the caller's data: OpenCV copies inputs at setInput.
+  unet_->set_input(0, cv::Mat(3, dims, CV_32F, const_cast<float*>(sample.data())));
+  unet_->set_input(1, cv::Mat(1, 1, CV_32F, cv::Scalar(static_cast<float>(timestep))));
+  unet_->set_input(2, cv::Mat(s, d, CV_32F, const_cast<float*>(global_cond.data())));
+  const cv::Mat& out = unet_->forward()[0];
+  const float* p = out.ptr<float>();
+  return std::vector<float>(p, p + out.total());
+}
+
 std::vector<float> NomadModel::encode(const cv::Mat& observation, const cv::Mat& goal) {
   encoder_->set_input(0, observation);
   encoder_->set_input(1, goal.empty() ? zero_goal_ : models::stack_planes({goal}));
@@ -80,7 +86,7 @@ double NomadModel::distance(const std::vector<float>& condition) {
 
 std::vector<float> NomadModel::sample(const std::vector<float>& condition, std::vector<float> x_init,
                                       GaussianSource& noise) {
-  UnetPredictor predictor(*unet_, shape_, condition);
+  UnetPredictor predictor(*this, condition);
   return ddpm_sample(schedule_, predictor, std::move(x_init), noise);
 }
 

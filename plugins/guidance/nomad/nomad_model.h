@@ -40,6 +40,10 @@ class NomadModel {
   // goal mask 1, the goal input zeros — ignored by the masked network).
   std::vector<float> encode(const cv::Mat& observation, const cv::Mat& goal);
 
+  // The U-Net's noise prediction for `sample` (S x T x 2) at `timestep` with per-sample
+  // conditioning `global_cond` (S x D, row-major): S x T x 2 values.
+  std::vector<float> predict_noise(const std::vector<float>& sample, int timestep, const std::vector<float>& global_cond);
+
   // Temporal distance (steps) predicted from a conditioning vector.
   double distance(const std::vector<float>& condition);
 
