@@ -26,7 +26,8 @@ void add_topomap_parameters(ParameterSchema& s, bool topomap_optional) {
   }
   s.add_int("radius", 4, "r: nodes searched around the closest node, [closest - r, closest + r + 1]").range(0, 1000);
   s.add_double("close_threshold", 3.0,
-               "A node predicted nearer than this is reached: aim at the next one (model's temporal steps)")
+               "A node this near is reached, aim at the next (temporal steps; NoMaD: d < threshold, GNM/ViNT: d <= "
+               "threshold, as upstream)")
       .at_least(0.0);
   s.add_int("goal_node", -1, "Goal node index; -1 = the last node").at_least(-1);
 }

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 #include "saferpath/version.h"
 
@@ -105,6 +107,35 @@ TEST(Cli, DryRunRunsThePipeline) {
 }  // namespace
 
 namespace {
+
+// The pipelines of the learned models validate without their weights (validation does not
+// construct plugins), and running one without its weights fails with the export hint.
+TEST(Cli, ModelPipelinesWithoutWeightsSayWhereTheFileIsAndHowToExportIt) {
+  const std::string absent = (std::filesystem::temp_directory_path() / "saferpath_cli_no_models").string();
+  std::filesystem::remove_all(absent);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"gnm", "pipeline.guidance.model=" + absent + "/gnm/model.onnx"},
+      {"vint", "pipeline.guidance.model=" + absent + "/vint/model.onnx"},
+      {"nomad", "pipeline.guidance.model_dir=" + absent + "/nomad"}};
+  for (const auto& [model, set] : cases) {
+    const std::string file = source("configs/pipelines/" + model + ".yaml");
+    EXPECT_EQ(run("validate " + file).code, 0) << model;
+    const Result r = run("dry-run " + file + " --frames 1 --set " + set);
+    EXPECT_EQ(r.code, 3) << r.output;
+    const std::string missing = absent + "/" + model + (model == "nomad" ? "/encoder.onnx" : "/model.onnx");
+    EXPECT_NE(r.output.find("model file not found: " + missing +
+                            " \u2014 export it with tools/export_onnx.py (see docs/models.md)"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("'pipeline.guidance'"), std::string::npos) << r.output;
+  }
+  // The shipped paths themselves, unless someone has exported the weights into models/.
+  if (!std::filesystem::exists(source("models/gnm/model.onnx"))) {
+    const Result r = run("dry-run " + source("configs/pipelines/gnm.yaml") + " --frames 1");
+    EXPECT_EQ(r.code, 3);
+    EXPECT_NE(r.output.find("model file not found: " + source("models/gnm/model.onnx")), std::string::npos) << r.output;
+  }
+}
 
 TEST(Cli, EveryShippedPipelineAndExperimentValidates) {
   int checked = 0;
