@@ -5,7 +5,10 @@ add_executable(saferpath
   config_commands.cpp
   dry_run.cpp
   run_command.cpp
+  replay_command.cpp
+  replay_inputs.cpp
   schema_tables.cpp)
-target_link_libraries(saferpath PRIVATE saferpath::core saferpath::experiment saferpath_warnings)
+target_link_libraries(saferpath PRIVATE saferpath::core saferpath::experiment opencv_imgcodecs opencv_imgproc
+                      opencv_videoio saferpath_warnings)
 set_target_properties(saferpath PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS saferpath RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -13,5 +13,6 @@ int validate(const Arguments& args);
 int config_dump(const Arguments& args);
 int dry_run(const Arguments& args);
 int run(const Arguments& args);
+int replay(const Arguments& args);
 
 }  // namespace saferpath::cli

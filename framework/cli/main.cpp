@@ -25,6 +25,8 @@ commands:
                                     run a pipeline over synthetic frames with a kinematic robot
   run EXPERIMENT [--trials N] [--jobs J] [--out DIR] [--resume] [--quiet] [--set k=v ...]
                                     run an experiment in the simulator; print its table
+  replay FILE --images DIR [--odom CSV] [--out DIR] [--video] [--frame-rate HZ] [--control-rate HZ] [--set k=v ...]
+                                    run a pipeline over recorded frames; write overlay images (and a video)
   --version                         print the version
   --help                            print this help
 
@@ -58,6 +60,9 @@ int run(const std::vector<std::string>& words) {
   if (command == "validate") return validate(parse_arguments(rest(1), {"--set"}, {}));
   if (command == "run")
     return saferpath::cli::run(parse_arguments(rest(1), {"--set", "--trials", "--jobs", "--out"}, {"--resume", "--quiet"}));
+  if (command == "replay")
+    return replay(parse_arguments(rest(1), {"--set", "--images", "--odom", "--out", "--frame-rate", "--control-rate"},
+                                  {"--video"}));
   if (command == "dry-run")
     return dry_run(parse_arguments(rest(1), {"--set", "--frames", "--frame-rate", "--control-rate"}, {}));
   throw UsageError("unknown command '" + command + (sub.empty() ? "" : " " + sub) + "'");

@@ -137,6 +137,96 @@ TEST(Cli, ModelPipelinesWithoutWeightsSayWhereTheFileIsAndHowToExportIt) {
   }
 }
 
+// A folder of `count` uniform 96x96 frames (the turtlebot3 camera's size), img_0.bmp,
+// img_5.bmp, img_10.bmp, ... (so that plain string order would be wrong), written by hand as
+// 24-bit BMP files (this test does not link OpenCV's image codecs).
+std::filesystem::path frames_folder(const std::string& name, int count) {
+  const auto dir = std::filesystem::temp_directory_path() / "saferpath_cli_test" / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  for (int i = 0; i < count; ++i) {
+    std::ofstream f(dir / ("img_" + std::to_string(i * 5) + ".bmp"), std::ios::binary);
+    const int w = 96, h = 96, row = w * 3, size = 54 + row * h;
+    const unsigned char header[54] = {'B', 'M', static_cast<unsigned char>(size), static_cast<unsigned char>(size >> 8),
+                                      static_cast<unsigned char>(size >> 16), 0, 0, 0, 0, 0, 54, 0, 0, 0, 40, 0, 0, 0,
+                                      w, 0, 0, 0, h, 0, 0, 0, 1, 0, 24, 0};
+    f.write(reinterpret_cast<const char*>(header), 54);
+    for (int k = 0; k < row * h; ++k) f.put(static_cast<char>(100 + (k % 3) * 10 + i));
+  }
+  return dir;
+}
+
+TEST(Cli, ReplayRunsAPipelineOverRecordedFramesWithOdometry) {
+  const auto images = frames_folder("replay_odom", 3);
+  const std::string odom = write_temp("odom.csv", "time,x,y,yaw\n# recorded at 2 Hz\n10.0,1.0,2.0,0.5\n10.5,1.1,2.05,0.5\n"
+                                                  "11.0,1.2,2.1,0.5\n");
+  const auto out = std::filesystem::temp_directory_path() / "saferpath_cli_test" / "replay_odom_out";
+  std::filesystem::remove_all(out);
+  const Result r = run("replay " + source("configs/pipelines/minimal.yaml") + " --images " + images.string() +
+                       " --odom " + odom + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("3 frames"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("frame 1 img_5.bmp t=10.50s"), std::string::npos) << r.output;  // natural order
+  EXPECT_NE(r.output.find("frame 2 img_10.bmp"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("decision=track"), std::string::npos) << r.output;
+  for (const char* f : {"frame_00000.png", "frame_00001.png", "frame_00002.png", "frames.csv"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  EXPECT_FALSE(std::filesystem::exists(out / "replay.avi"));
+  std::ifstream csv(out / "frames.csv");
+  std::string header, row0, row1;
+  std::getline(csv, header);
+  std::getline(csv, row0);
+  std::getline(csv, row1);
+  EXPECT_EQ(header.rfind("frame,image,time,x,y,yaw,guidance", 0), 0u) << header;
+  EXPECT_EQ(row1.rfind("1,img_5.bmp,10.5,1.1,2.05,0.5,ok", 0), 0u) << row1;  // the state is the odometry row
+}
+
+TEST(Cli, ReplayRunsTheLearnedModelsAndWritesAVideo) {
+  const std::string f = source("tests/fixtures/models");
+  const auto images = std::filesystem::temp_directory_path() / "saferpath_cli_test" / "replay_models";
+  std::filesystem::remove_all(images);
+  std::filesystem::create_directories(images);
+  for (int i = 0; i < 6; ++i) {
+    const std::string name = "frame_" + std::to_string(i) + ".png";
+    std::filesystem::copy_file(f + "/images/" + name, images / name);
+  }
+  const auto out = images.parent_path() / "replay_models_out";
+  std::filesystem::remove_all(out);
+  // NoMaD exploring, TSM on Depth-Anything-V2, MP-SVES, MPC: the xtiny graphs, a camera of the
+  // depth graph's 84x64 frames (the 160x120 recordings are resized to it).
+  const Result r = run("replay " + source("configs/pipelines/nomad.yaml") + " --images " + images.string() + " --out " +
+                       out.string() + " --video --set pipeline.guidance.model_dir=" + f + "/nomad" +
+                       " --set pipeline.guidance.mode=explore --set pipeline.mapper.depth.model=" + f +
+                       "/depth_anything_v2/model.onnx --set pipeline.mapper.depth.input_size=56"
+                       " --set robot.camera.image_width=84 --set robot.camera.image_height=64");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("context queue filling (3 of 4 frames)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("frame 3 frame_3.png t=1.50s guidance=ok/9 poses"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0 frame(s) with a failed stage"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("resizing every frame to the camera's resolution"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(out / "frame_00005.png"));
+  EXPECT_GT(std::filesystem::file_size(out / "replay.avi"), 1000u);
+}
+
+TEST(Cli, ReplayRefusesMissingOrMismatchedInputs) {
+  const std::string minimal = source("configs/pipelines/minimal.yaml");
+  EXPECT_EQ(run("replay " + minimal).code, 1);
+  const auto empty = frames_folder("replay_empty", 0);
+  const Result none = run("replay " + minimal + " --images " + empty.string());
+  EXPECT_EQ(none.code, 1);
+  EXPECT_NE(none.output.find("no .png, .jpg or .bmp images"), std::string::npos) << none.output;
+  const auto images = frames_folder("replay_refuse", 2);
+  const std::string short_odom = write_temp("short.csv", "0,0,0,0\n");
+  const Result mismatch = run("replay " + minimal + " --images " + images.string() + " --odom " + short_odom);
+  EXPECT_EQ(mismatch.code, 1);
+  EXPECT_NE(mismatch.output.find("has 1 rows for 2 images"), std::string::npos) << mismatch.output;
+  const std::string bad = write_temp("bad.csv", "time,x,y,yaw\n0,0,0,0\n0.5,1,oops,0\n");
+  const Result malformed = run("replay " + minimal + " --images " + images.string() + " --odom " + bad);
+  EXPECT_EQ(malformed.code, 4);
+  EXPECT_NE(malformed.output.find(bad + ":3: expected time,x,y,yaw or time,x,y,yaw,v,omega"), std::string::npos)
+      << malformed.output;
+}
+
 TEST(Cli, EveryShippedPipelineAndExperimentValidates) {
   int checked = 0;
   for (const char* folder : {"configs/pipelines", "configs/experiments", "configs/experiments/paper"}) {

@@ -1,0 +1,145 @@
+// saferpath replay PIPELINE.yaml --images DIR: runs a pipeline over recorded camera frames and
+// writes what it saw and decided as overlay images (and optionally a video) — how a robot's
+// recording is checked offline. See docs/cli.md.
+//
+// Robot states: with --odom, row k of the CSV is the state at frame k (its time is the capture
+// time). Without it, frame k is taken at k / --frame-rate and the pose is dead-reckoned from the
+// pipeline's own commands (a unicycle at --control-rate, as dry-run does), so the tracker sees
+// the velocities it commanded.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "commands.h"
+#include "exit_codes.h"
+#include "replay_inputs.h"
+#include "saferpath/frame_overlay.h"
+#include "saferpath/pipeline.h"
+#include "saferpath/pipeline_document.h"
+#include "saferpath/unicycle.h"
+
+namespace saferpath::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The frame as the pipeline wants it: RGB at the camera's resolution.
+cv::Mat load_frame(const std::string& path, const CameraModel& camera, Logger& logger, bool& warned) {
+  const cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
+  if (bgr.empty()) throw std::runtime_error("cannot read the image " + path);
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  const cv::Size size(camera.width(), camera.height());
+  if (rgb.size() != size) {
+    if (!warned)
+      logger.warn("frames are ", rgb.cols, "x", rgb.rows, ", the camera ", size.width, "x", size.height,
+                  ": resizing every frame to the camera's resolution (its intrinsics are for that size)");
+    warned = true;
+    cv::resize(rgb, rgb, size, 0, 0, rgb.cols > size.width ? cv::INTER_AREA : cv::INTER_LINEAR);
+  }
+  return rgb;
+}
+
+}  // namespace
+
+int replay(const Arguments& args) {
+  if (args.positional.size() != 1) throw UsageError("replay takes one PIPELINE file");
+  if (!args.has("--images")) throw UsageError("replay needs --images DIR (the recorded frames)");
+  const std::vector<std::string> frames = list_frames(args.value("--images"));
+  std::vector<RobotState> odometry;
+  if (args.has("--odom")) {
+    odometry = read_odometry_csv(args.value("--odom"));
+    if (odometry.size() != frames.size())
+      throw UsageError("--odom " + args.value("--odom") + " has " + std::to_string(odometry.size()) + " rows for " +
+                       std::to_string(frames.size()) + " images; give one row per image, in the images' order");
+  }
+  const double frame_rate = args.number("--frame-rate", 2.0, 0.01, 1000.0);
+  const double control_rate = args.number("--control-rate", 10.0, 0.01, 10000.0);
+  if (control_rate < frame_rate) throw UsageError("--control-rate must be >= --frame-rate");
+
+  PluginRegistry registry(Logger(LogLevel::kError));
+  const PipelineDocument doc = load_pipeline_document(args.positional[0], args.values("--set"), registry);
+  Logger logger(doc.log_level);
+  Logger log = logger.child("replay");
+  Pipeline pipeline(doc.parameters.get_section("pipeline"), doc.robot, registry, logger, doc.seed);
+  const RobotDescription& robot = pipeline.robot();
+  const fs::path out = args.value("--out", (fs::path("results") / "replay" / fs::path(args.positional[0]).stem()).string());
+  fs::create_directories(out);
+  std::ofstream csv(out / "frames.csv");
+  csv << "frame,image,time,x,y,yaw,guidance,samples,chosen_sample,goal_reached,refinement,decision,v,omega,"
+         "guidance_ms,mapper_ms,refiner_ms,supervisor_ms,reason\n";
+  std::unique_ptr<cv::VideoWriter> video;
+  const auto& names = pipeline.plugin_names();
+  std::printf("replay: %zu frames from %s; pipeline guidance=%s mapper=%s refiner=%s supervisor=%s tracker=%s; "
+              "states from %s\n",
+              frames.size(), args.value("--images").c_str(), names[0].c_str(), names[1].c_str(), names[2].c_str(),
+              names[3].c_str(), names[4].c_str(), odometry.empty() ? "the pipeline's own commands" : "--odom");
+
+  RobotState state;
+  const long ticks_per_frame = std::max(1L, static_cast<long>(std::lround(control_rate / frame_rate)));
+  const double control_dt = 1.0 / (frame_rate * static_cast<double>(ticks_per_frame));
+  bool warned = false;
+  int failures = 0;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    if (!odometry.empty()) state = odometry[k];
+    Observation obs;
+    obs.sequence = k;
+    obs.time = odometry.empty() ? static_cast<double>(k) / frame_rate : state.time;
+    state.time = obs.time;
+    obs.rgb = load_frame(frames[k], robot.camera, log, warned);
+    obs.state = state;
+    const FrameReport& f = pipeline.on_frame(obs);
+    failures += f.stage_failed ? 1 : 0;
+    const ControlReport c = pipeline.on_control(state);
+    if (odometry.empty()) {
+      RobotState s = step_unicycle(state, c.command, robot, control_dt);
+      for (long t = 1; t < ticks_per_frame; ++t) s = step_unicycle(s, pipeline.on_control(s).command, robot, control_dt);
+      state = s;
+    }
+
+    const cv::Mat overlay = draw_frame_overlay(obs.rgb, robot.camera, robot, f);
+    char name[32];
+    std::snprintf(name, sizeof(name), "frame_%05zu.png", k);
+    if (!cv::imwrite((out / name).string(), overlay)) throw std::runtime_error("cannot write " + (out / name).string());
+    if (args.has("--video")) {
+      if (!video) {
+        const std::string path = (out / "replay.avi").string();
+        video = std::make_unique<cv::VideoWriter>(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), frame_rate,
+                                                  overlay.size());
+        if (!video->isOpened()) throw std::runtime_error("cannot open the video " + path + " (MJPG)");
+      }
+      video->write(overlay);
+    }
+    const std::string refinement = f.refinement.status.empty() ? "-" : (f.refinement.feasible ? "feasible" : "infeasible");
+    std::string reason = f.decision.reason;
+    std::replace(reason.begin(), reason.end(), '"', '\'');
+    csv << k << "," << fs::path(frames[k]).filename().string() << "," << obs.time << "," << obs.state.pose.x << ","
+        << obs.state.pose.y << "," << obs.state.pose.theta << "," << to_string(f.guidance.status) << ","
+        << f.guidance.samples.size() << "," << f.guidance.chosen_sample << "," << (f.guidance.goal_reached ? 1 : 0)
+        << "," << refinement << "," << to_string(f.decision.action) << "," << c.command.v << "," << c.command.omega;
+    for (std::size_t s = 0; s < 4; ++s) csv << "," << 1e3 * f.seconds[s];
+    csv << ",\"" << reason << "\"\n";
+    std::printf("frame %zu %s t=%.2fs guidance=%s/%zu poses refinement=%s decision=%s cmd=(%.3f m/s, %.3f rad/s) [%s]\n",
+                k, fs::path(frames[k]).filename().c_str(), obs.time, to_string(f.guidance.status),
+                f.guidance.trajectory.size(), refinement.c_str(), to_string(f.decision.action), c.command.v,
+                c.command.omega, f.decision.reason.c_str());
+  }
+  const StageTimings& t = pipeline.timings();
+  std::printf("stage wall time (median / p99, ms):");
+  for (std::size_t s = 0; s < kPipelineStageCount; ++s) {
+    const auto stage = static_cast<PipelineStage>(s);
+    std::printf(" %s %.3f/%.3f", to_string(stage), 1e3 * t.quantile(stage, 0.5), 1e3 * t.quantile(stage, 0.99));
+  }
+  std::printf("\n%d frame(s) with a failed stage; wrote %s (frame_*.png, frames.csv%s)\n", failures,
+              out.string().c_str(), video ? ", replay.avi" : "");
+  return kExitOk;
+}
+
+}  // namespace saferpath::cli
