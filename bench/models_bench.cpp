@@ -132,9 +132,11 @@ void BM_NomadStep(benchmark::State& state, const fs::path& folder, bool explore)
 
 // How often the trajectory handed to the refiner is safe (its dense tube, width 0.3 m, scores
 // <= 0 everywhere) with `first` and with `safest`, over random disc obstacles in front of the
-// robot (centre x in [0.5, 2.5] m, y in [-0.8, 0.8] m, radius 0.15 to 0.4 m) and NoMaD samples
-// of random frames (goal masked; metric scale 0.5 m). Counters: safe_first, safe_safest (the
-// fractions), and the same restricted to the trials where sample 0 is unsafe.
+// robot (centre x in [0.5, 2.5] m, y in [-0.8, 0.8] m, radius from range(1) to range(2) cm) and
+// NoMaD samples of random frames (goal masked; metric scale 0.5 m). Counters: safe_first,
+// safe_safest (fractions of the trials), first_unsafe (trials where sample 0 is unsafe) and
+// rescued (the fraction of those where the safest sample is safe). `safest` is safe exactly
+// when some sample is.
 void BM_NomadSampleChoice(benchmark::State& state, const fs::path& folder) {
   if (!fs::exists(folder / "encoder.onnx")) {
     state.SkipWithError(("missing " + folder.string() + "/encoder.onnx").c_str());
@@ -148,7 +150,8 @@ void BM_NomadSampleChoice(benchmark::State& state, const fs::path& folder) {
   for (auto _ : state) {
     safe_first = safe_safest = unsafe_first = rescued = 0;
     std::mt19937 rng(11);
-    std::uniform_real_distribution<double> x(0.5, 2.5), y(-0.8, 0.8), r(0.15, 0.4);
+    std::uniform_real_distribution<double> x(0.5, 2.5), y(-0.8, 0.8),
+        r(0.01 * static_cast<double>(state.range(1)), 0.01 * static_cast<double>(state.range(2)));
     for (int trial = 0; trial < trials; ++trial) {
       std::vector<cv::Mat> frames;
       for (std::size_t i = 0; i <= shape.context; ++i)
@@ -230,8 +233,9 @@ int main(int argc, char** argv) {
         ->UseRealTime();
   benchmark::RegisterBenchmark("NomadSampleChoice",
                                [fixtures](benchmark::State& s) { BM_NomadSampleChoice(s, fixtures / "nomad"); })
-      ->Arg(200)
-      ->ArgName("trials")
+      ->Args({200, 15, 40})
+      ->Args({200, 40, 100})
+      ->ArgNames({"trials", "min_radius_cm", "max_radius_cm"})
       ->Iterations(1)
       ->Unit(benchmark::kMillisecond);
 
