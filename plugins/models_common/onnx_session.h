@@ -41,6 +41,8 @@ std::string model_not_found_message(const std::string& path);
 class OnnxSession {
  public:
   OnnxSession(const std::string& path, ModelSpec spec);
+  OnnxSession(const OnnxSession&) = delete;  // one network, one owner
+  OnnxSession& operator=(const OnnxSession&) = delete;
 
   const std::string& path() const { return path_; }
   // The resolved shape of input / output `index` (spec order).
