@@ -3,7 +3,7 @@
 # ../methods/saferpath.yaml with learned depth instead of the simulator's).
 # Needs the exported networks (run from the repository root) and a recorded topomap (docs/models.md):
 #   models/gnm/model.onnx                  tools/export_onnx.py gnm --checkpoint gnm_large.pth --out models ...
-#   models/depth_anything_v2/model.onnx    tools/export_onnx.py depth_anything_v2 --depth-size 252 --out models ...
+#   models/depth_anything_v2/model.onnx    tools/export_onnx.py depth_anything_v2 --depth-size 196 --out models ...
 #   topomaps/route/0.png ... N.png         one image per node along the route
 # Without them, running it stops with "model file not found: ... — export it with
 # tools/export_onnx.py (see docs/models.md)". `validate` does not need them.
@@ -17,4 +17,4 @@ pipeline:
     topomap: ../../topomaps/route
     metric_scale: 0.5     # official SaferPath factor (docs/models.md, "Metric scale")
   mapper:
-    depth: {plugin: depth_anything_v2, model: ../../models/depth_anything_v2/model.onnx, input_size: 252}
+    depth: {plugin: depth_anything_v2, model: ../../models/depth_anything_v2/model.onnx, input_size: 196}

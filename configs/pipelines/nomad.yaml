@@ -5,7 +5,7 @@
 # official behaviour). Goal-free exploration: --set pipeline.guidance.mode=explore.
 # Needs the exported networks (run from the repository root) and a recorded topomap (docs/models.md):
 #   models/nomad/{encoder,unet,dist}.onnx  tools/export_onnx.py nomad --checkpoint nomad.pth --out models ...
-#   models/depth_anything_v2/model.onnx    tools/export_onnx.py depth_anything_v2 --depth-size 252 --out models ...
+#   models/depth_anything_v2/model.onnx    tools/export_onnx.py depth_anything_v2 --depth-size 196 --out models ...
 #   topomaps/route/0.png ... N.png         one image per node along the route
 # Without them, running it stops with "model file not found: ... — export it with
 # tools/export_onnx.py (see docs/models.md)". `validate` does not need them.
@@ -22,4 +22,4 @@ pipeline:
     sample_choice: safest
     metric_scale: 0.5     # official SaferPath factor (docs/models.md, "Metric scale")
   mapper:
-    depth: {plugin: depth_anything_v2, model: ../../models/depth_anything_v2/model.onnx, input_size: 252}
+    depth: {plugin: depth_anything_v2, model: ../../models/depth_anything_v2/model.onnx, input_size: 196}

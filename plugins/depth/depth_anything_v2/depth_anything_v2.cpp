@@ -22,7 +22,7 @@ class DepthAnythingV2 final : public DepthEstimator {
     s.add_path("model", "", "ONNX file of the network, exported for this input size (tools/export_onnx.py; "
                             "docs/models.md)")
         .required();
-    s.add_int("input_size", 252,
+    s.add_int("input_size", 196,
               "Target side of the network input, a multiple of 14 (upstream 518); the frame is scaled to cover "
               "input_size x input_size keeping its aspect ratio (docs/models.md, measured speed per size)")
         .unit("px").range(14, 4096);
