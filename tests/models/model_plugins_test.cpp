@@ -48,6 +48,7 @@ class ModelPlugins : public ::testing::Test {
     goal_map_ = test::fresh_folder(name + "_goal_map");
     fs::copy_file(model_fixture("images/goal.png"), goal_map_ / "0.png");
   }
+  void TearDown() override { fs::remove_all(goal_map_); }
 
   template <class T>
   std::unique_ptr<T> make(const std::string& yaml, std::uint64_t seed = 3) {
@@ -303,7 +304,8 @@ TEST_F(ModelPlugins, WrongNamesShapesAndNonOnnxFilesSayWhatWasExpectedAndFound) 
 
 TEST_F(ModelPlugins, TopomapProblemsAreReported) {
   const std::string gnm = "{plugin: gnm, model: " + model_fixture("gnm/model.onnx") + ", topomap: ";
-  const fs::path empty = test::fresh_folder("empty_topomap");
+  const fs::path empty = goal_map_ / "empty";
+  fs::create_directories(empty);
   std::string e = error_of<GuidanceSource>(gnm + empty.string() + "}");
   EXPECT_NE(e.find("topomap " + empty.string() + " is empty: no node images 0.png ... N.png"), std::string::npos) << e;
   e = error_of<GuidanceSource>(gnm + (empty / "nowhere").string() + "}");
