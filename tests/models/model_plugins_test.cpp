@@ -3,6 +3,7 @@
 // load error with its message.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -44,7 +45,8 @@ class ModelPlugins : public ::testing::Test {
   void SetUp() override {
     // A one-node topological map whose node is the fixtures' goal image: the window is that
     // node alone, so the guidance is the goal's prediction (and the goal is reached).
-    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::replace(name.begin(), name.end(), '/', '_');  // parameterised tests: "Name/0"
     goal_map_ = test::fresh_folder(name + "_goal_map");
     fs::copy_file(model_fixture("images/goal.png"), goal_map_ / "0.png");
   }
