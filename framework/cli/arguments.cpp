@@ -73,4 +73,12 @@ Arguments parse_arguments(const std::vector<std::string>& args, const std::set<s
   return out;
 }
 
+LoopRates loop_rates(const Arguments& args) {
+  LoopRates r;
+  r.frame_rate = args.number("--frame-rate", 2.0, 0.01, 1000.0);
+  r.control_rate = args.number("--control-rate", 10.0, 0.01, 10000.0);
+  if (r.control_rate < r.frame_rate) throw UsageError("--control-rate must be >= --frame-rate");
+  return r;
+}
+
 }  // namespace saferpath::cli

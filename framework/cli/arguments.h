@@ -28,6 +28,16 @@ struct Arguments {
   double number(const std::string& name, double fallback, double lo, double hi) const;
 };
 
+// The camera and tracker rates of an offline loop (dry-run, replay).
+struct LoopRates {
+  double frame_rate = 2.0;     // --frame-rate, Hz
+  double control_rate = 10.0;  // --control-rate, Hz, >= frame_rate
+};
+
+// Reads --frame-rate (default 2) and --control-rate (default 10); throws UsageError when a value
+// is out of range or the control rate is below the frame rate.
+LoopRates loop_rates(const Arguments& args);
+
 // Parses `args`. `valued` options take the next word (or --name=value); `flags` take none.
 // Unknown options are a UsageError.
 Arguments parse_arguments(const std::vector<std::string>& args, const std::set<std::string>& valued,

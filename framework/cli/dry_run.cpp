@@ -19,9 +19,8 @@ namespace saferpath::cli {
 int dry_run(const Arguments& args) {
   if (args.positional.size() != 1) throw UsageError("dry-run takes one pipeline FILE");
   const long frames = args.integer("--frames", 5, 1, 1000000);
-  const double frame_rate = args.number("--frame-rate", 2.0, 0.01, 1000.0);
-  const double control_rate = args.number("--control-rate", 10.0, 0.01, 10000.0);
-  if (control_rate < frame_rate) throw UsageError("--control-rate must be >= --frame-rate");
+  const LoopRates rates = loop_rates(args);
+  const double frame_rate = rates.frame_rate, control_rate = rates.control_rate;
 
   PluginRegistry registry(Logger(LogLevel::kError));
   const PipelineDocument doc = load_pipeline_document(args.positional[0], args.values("--set"), registry);

@@ -60,9 +60,8 @@ int replay(const Arguments& args) {
       throw UsageError("--odom " + args.value("--odom") + " has " + std::to_string(odometry.size()) + " rows for " +
                        std::to_string(frames.size()) + " images; give one row per image, in the images' order");
   }
-  const double frame_rate = args.number("--frame-rate", 2.0, 0.01, 1000.0);
-  const double control_rate = args.number("--control-rate", 10.0, 0.01, 10000.0);
-  if (control_rate < frame_rate) throw UsageError("--control-rate must be >= --frame-rate");
+  const LoopRates rates = loop_rates(args);
+  const double frame_rate = rates.frame_rate, control_rate = rates.control_rate;
 
   PluginRegistry registry(Logger(LogLevel::kError));
   const PipelineDocument doc = load_pipeline_document(args.positional[0], args.values("--set"), registry);

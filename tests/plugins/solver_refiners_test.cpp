@@ -66,9 +66,11 @@ TEST_P(SolverRefiners, ConcurrentSolvesFromTwoThreadsGiveTheSameAnswers) {
   // process-wide lock this crashed); every refiner must give what it gives alone.
   const test::HalfPlaneField field(-0.5, 0.5);
   const Trajectory guidance = curving_right();
-  // Ipopt's CPU-time limit would make the answer depend on the machine's speed (sanitizer
-  // builds hit it): only the iteration limit may stop it here.
-  const std::string yaml = GetParam() == "{plugin: ipopt}" ? "{plugin: ipopt, max_cpu_time: 1000}" : GetParam();
+  // Time limits (Ipopt's CPU time, NLopt's wall time) would make the answer depend on the
+  // machine's speed and load (sanitizer builds hit them): only iteration and tolerance limits
+  // may stop the solvers here.
+  std::string yaml = GetParam();
+  yaml.insert(yaml.size() - 1, yaml.find("ipopt") != std::string::npos ? ", max_cpu_time: 1000" : ", max_time: 0");
   const Refinement alone = make(yaml)->refine({guidance, field, state_});
   constexpr int kSolves = 6;  // per thread
   std::vector<Refinement> results(2 * kSolves);
