@@ -91,6 +91,9 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
 
   std::mutex mutex;
   std::vector<std::optional<TrialResult>> finished(tasks.size());
+  // Solvability is a property of the trial's world: once per trial, whichever worker needs it first.
+  std::vector<std::once_flag> solvable_once(static_cast<std::size_t>(spec.trials));
+  std::vector<char> solvable(static_cast<std::size_t>(spec.trials), 0);
   std::size_t written = 0;
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
@@ -136,7 +139,10 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
             task.trial < spec.frames.first_trial + spec.frames.trials)
           observer = FrameFigureWriter(spec, (out / "frames" / spec.methods[task.method].name /
                                               ("trial_" + std::to_string(task.trial))).string());
-        TrialResult r = run_trial(spec, task.method, task.trial, registry, logger, observer);
+        std::call_once(solvable_once[static_cast<std::size_t>(task.trial)],
+                       [&] { solvable[static_cast<std::size_t>(task.trial)] = trial_solvable(spec, task.trial); });
+        TrialResult r = run_trial(spec, task.method, task.trial, registry, logger, observer,
+                                  solvable[static_cast<std::size_t>(task.trial)] != 0);
         std::lock_guard<std::mutex> lock(mutex);
         finished[i] = std::move(r);
         // Write the finished prefix in task order: the files do not depend on the job count.

@@ -24,9 +24,10 @@ bool succeeded(const ExperimentSpec& spec, Point2 p) {
   return !spec.region.contains(p);
 }
 
-// Whether the world admits a collision-free way from the start to success for the robot's
-// circumscribed disc (a 2 cm grid over the world, the start, the goal or region, plus 1 m).
-bool solvable(const ExperimentSpec& spec, const sim::World& world) {
+}  // namespace
+
+bool trial_solvable(const ExperimentSpec& spec, int index) {
+  const sim::World world = sim::World::from_parameters(spec.scene, trial_seed(spec.seed, index));
   Bounds2 area = world.bounds();
   area = area.united({spec.start.position(), spec.start.position()});
   if (spec.has_goal) area = area.united({spec.goal, spec.goal});
@@ -36,10 +37,9 @@ bool solvable(const ExperimentSpec& spec, const sim::World& world) {
                         [&](Point2 p) { return succeeded(spec, p); });
 }
 
-}  // namespace
-
 TrialResult run_trial(const ExperimentSpec& spec, std::size_t method_index, int index,
-                      const PluginRegistry& registry, const Logger& logger, const FrameObserver& on_frame) {
+                      const PluginRegistry& registry, const Logger& logger, const FrameObserver& on_frame,
+                      std::optional<bool> solvable) {
   const MethodSpec& method = spec.methods.at(method_index);
   const std::uint64_t seed = trial_seed(spec.seed, index);
   // Paired trials: the world depends on the trial only, never on the method.
@@ -67,7 +67,7 @@ TrialResult run_trial(const ExperimentSpec& spec, std::size_t method_index, int 
   r.trial = index;
   r.seed = seed;
   r.outcome = "timeout";
-  r.solvable = solvable(spec, world);
+  r.solvable = solvable ? *solvable : trial_solvable(spec, index);
   const double dt = options.physics_step;
   const long steps = static_cast<long>(std::ceil(spec.time_limit / dt));
   const double frame_period = 1.0 / spec.frame_rate, control_period = 1.0 / spec.control_rate;

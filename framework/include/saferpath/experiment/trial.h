@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,10 +56,17 @@ std::uint64_t trial_seed(std::uint64_t experiment_seed, int index);
 // of it (for figures; it must not change the trial).
 using FrameObserver = std::function<void(const Observation&, const FrameReport&)>;
 
+// Whether trial `index`'s world (prior and unseen obstacles) leaves a collision-free way from
+// the start to success for the robot's circumscribed disc: sim::reachable on a 2 cm grid over
+// the world, the start, the goal or region, plus 1 m. The same for every method; ~50 ms.
+bool trial_solvable(const ExperimentSpec& spec, int index);
+
 // Runs method `method` of `spec` on trial `index`. Configuration problems throw; run-time
 // failures of stages are part of the result (the pipeline stops the robot). `on_frame`, when
-// set, sees every frame.
+// set, sees every frame. `solvable`: the trial's trial_solvable() when the caller already has
+// it (the runner computes it once per trial, not once per method); computed when absent.
 TrialResult run_trial(const ExperimentSpec& spec, std::size_t method, int index, const PluginRegistry& registry,
-                      const Logger& logger, const FrameObserver& on_frame = {});
+                      const Logger& logger, const FrameObserver& on_frame = {},
+                      std::optional<bool> solvable = std::nullopt);
 
 }  // namespace saferpath::experiment
