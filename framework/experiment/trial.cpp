@@ -50,7 +50,11 @@ TrialResult run_trial(const ExperimentSpec& spec, std::size_t method_index, int 
   if (spec.has_goal) mission->goal = spec.goal;
   mission->goal_tolerance = spec.goal_tolerance;
   mission->prior = std::make_shared<sim::WorldPriorMap>(world);
-  Pipeline pipeline(method.pipeline, spec.robot, registry, logger.child(method.name), seed, mission);
+  // Solver time limits bind only where compute time is part of the experiment (measured
+  // latency); otherwise the results depend on the configuration and seed alone.
+  const TimeLimits time_limits =
+      method.latency.kind == sim::LatencyModel::Kind::kMeasured ? TimeLimits::kEnforced : TimeLimits::kBudgetsOnly;
+  Pipeline pipeline(method.pipeline, spec.robot, registry, logger.child(method.name), seed, mission, time_limits);
 
   RobotState start;
   start.pose = spec.start;

@@ -20,8 +20,8 @@ double seconds_since(Clock::time_point start) {
 
 template <class T>
 std::unique_ptr<T> make_stage(const Parameters& section, const char* key, const RobotDescription& robot,
-                              const MissionContext* mission, const PluginRegistry& registry, const Logger& logger,
-                              std::uint64_t seed, std::string& name) {
+                              const MissionContext* mission, TimeLimits time_limits, const PluginRegistry& registry,
+                              const Logger& logger, std::uint64_t seed, std::string& name) {
   const PluginBlock& block = section.get_plugin(key);
   name = block.plugin;
   PluginContext context;
@@ -31,6 +31,7 @@ std::unique_ptr<T> make_stage(const Parameters& section, const char* key, const 
   context.seed = derive_seed(seed, context.instance);
   context.registry = &registry;
   context.mission = mission;
+  context.time_limits = time_limits;
   std::unique_ptr<Stage> stage = registry.create(block, context);
   T* typed = dynamic_cast<T*>(stage.get());
   if (typed == nullptr)
@@ -42,16 +43,16 @@ std::unique_ptr<T> make_stage(const Parameters& section, const char* key, const 
 }  // namespace
 
 Pipeline::Pipeline(const Parameters& section, RobotDescription robot, const PluginRegistry& registry, Logger logger,
-                   std::uint64_t seed, std::shared_ptr<const MissionContext> mission)
+                   std::uint64_t seed, std::shared_ptr<const MissionContext> mission, TimeLimits time_limits)
     : robot_(std::make_unique<const RobotDescription>(std::move(robot))),
       mission_(std::move(mission)),
       logger_(logger.child("pipeline")) {
   const MissionContext* m = mission_.get();
-  guidance_ = make_stage<GuidanceSource>(section, "guidance", *robot_, m, registry, logger, seed, names_[0]);
-  mapper_ = make_stage<TraversabilityMapper>(section, "mapper", *robot_, m, registry, logger, seed, names_[1]);
-  refiner_ = make_stage<Refiner>(section, "refiner", *robot_, m, registry, logger, seed, names_[2]);
-  supervisor_ = make_stage<SafetySupervisor>(section, "supervisor", *robot_, m, registry, logger, seed, names_[3]);
-  tracker_ = make_stage<Tracker>(section, "tracker", *robot_, m, registry, logger, seed, names_[4]);
+  guidance_ = make_stage<GuidanceSource>(section, "guidance", *robot_, m, time_limits, registry, logger, seed, names_[0]);
+  mapper_ = make_stage<TraversabilityMapper>(section, "mapper", *robot_, m, time_limits, registry, logger, seed, names_[1]);
+  refiner_ = make_stage<Refiner>(section, "refiner", *robot_, m, time_limits, registry, logger, seed, names_[2]);
+  supervisor_ = make_stage<SafetySupervisor>(section, "supervisor", *robot_, m, time_limits, registry, logger, seed, names_[3]);
+  tracker_ = make_stage<Tracker>(section, "tracker", *robot_, m, time_limits, registry, logger, seed, names_[4]);
   decision_timeout_ = section.get_double("decision_timeout");
   stop_on_goal_ = section.get_bool("stop_on_goal");
   decision_ = Decision::stop("no frame processed yet");

@@ -241,6 +241,7 @@ std::unique_ptr<Stage> PluginContext::create_stage(const PluginBlock& block, con
   sub.seed = derive_seed(seed, child);
   sub.registry = registry;
   sub.mission = mission;
+  sub.time_limits = time_limits;
   return registry->create(block, sub);
 }
 

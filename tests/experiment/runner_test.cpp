@@ -67,6 +67,16 @@ TEST_F(Runner, SameSeedGivesIdenticalTrialsWithOneOrTwoJobs) {
   EXPECT_EQ(records[5].trial, 2);
 }
 
+TEST_F(Runner, SolverTimeLimitsDoNotChangeRecordsWithoutMeasuredLatency) {
+  // Time limits no solve could meet are ignored: the records are those of the default limits,
+  // so they cannot depend on the machine's speed or load either.
+  run(load({"trials=1"}), "default", 1);
+  run(load({"trials=1", "methods.saferpath.pipeline.tracker.max_solve_time=1e-12",
+            "methods.saferpath.pipeline.guidance.planning_time=1e-12"}),
+      "tiny", 1);
+  EXPECT_EQ(read(dir_ / "default" / "trials.jsonl"), read(dir_ / "tiny" / "trials.jsonl"));
+}
+
 TEST_F(Runner, ResumedRunMatchesAnUninterruptedOne) {
   const ExperimentDocument doc = load({"trials=3"});
   run(doc, "full", 2);

@@ -35,8 +35,8 @@ class MpcTrackerTest : public ::testing::Test {
     robot_.max_angular_acceleration = 3.0;
   }
 
-  std::unique_ptr<Tracker> make(const std::string& yaml) {
-    return test::make_plugin<Tracker>(*registry_, robot_, yaml, 0);
+  std::unique_ptr<Tracker> make(const std::string& yaml, TimeLimits time_limits = TimeLimits::kEnforced) {
+    return test::make_plugin<Tracker>(*registry_, robot_, yaml, 0, nullptr, time_limits);
   }
 
   // Asserts `c` within the velocity limits and reachable from `s` within the acceleration limits.
@@ -356,6 +356,29 @@ TEST_F(MpcTrackerTest, BackEndsConvergeToTheSameSolution) {
       EXPECT_NEAR(outs[b].predicted[k].x, outs[0].predicted[k].x, 1e-4);
       EXPECT_NEAR(outs[b].predicted[k].y, outs[0].predicted[k].y, 1e-4);
     }
+  }
+}
+
+TEST_F(MpcTrackerTest, TheTimeLimitBindsOnlyWhereTheRunEnforcesTimeLimits) {
+  RobotState s;
+  s.pose = {0.1, -0.15, 0.2};
+  const Trajectory ref = circle_reference(1.5, 0.5);
+  for (const char* backend : {"slsqp", "ipopt"}) {
+    const std::string tiny = std::string("{plugin: mpc, backend: ") + backend +
+                             ", max_solve_time: 1e-12, accept_limit_reached: false}";
+    const std::string none = std::string("{plugin: mpc, backend: ") + backend + ", max_solve_time: 1e6}";
+    // Enforced, a limit no solve can meet stops the solver (and with accept_limit_reached
+    // false the tracker falls back to decelerating).
+    const TrackerOutput stopped = make(tiny, TimeLimits::kEnforced)->track(ref, s);
+    EXPECT_FALSE(stopped.ok) << backend << ": " << stopped.status;
+    EXPECT_NE(stopped.status.find("solver stopped"), std::string::npos) << stopped.status;
+    // Budgets only: the same parameters give exactly the unlimited answer.
+    const TrackerOutput budgets = make(tiny, TimeLimits::kBudgetsOnly)->track(ref, s);
+    const TrackerOutput unlimited = make(none)->track(ref, s);
+    ASSERT_TRUE(budgets.ok) << backend << ": " << budgets.status;
+    EXPECT_EQ(budgets.command.v, unlimited.command.v) << backend;
+    EXPECT_EQ(budgets.command.omega, unlimited.command.omega) << backend;
+    EXPECT_EQ(budgets.status, unlimited.status);
   }
 }
 

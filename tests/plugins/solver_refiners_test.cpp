@@ -29,10 +29,16 @@ class SolverRefiners : public ::testing::TestWithParam<std::string> {
   }
   static void TearDownTestSuite() { delete registry_; }
 
-  std::unique_ptr<Refiner> make(const std::string& yaml) {
+  std::unique_ptr<Refiner> make(const std::string& yaml, TimeLimits time_limits = TimeLimits::kEnforced) {
     robot_.max_linear_velocity = 1.0;
     robot_.max_angular_velocity = 2.0;
-    return test::make_plugin<Refiner>(*registry_, robot_, yaml, 3);
+    return test::make_plugin<Refiner>(*registry_, robot_, yaml, 3, nullptr, time_limits);
+  }
+  // GetParam() with its time limit (Ipopt's CPU time, NLopt's wall time) set to `seconds`.
+  static std::string with_time_limit(const std::string& yaml, const char* seconds) {
+    std::string out = yaml;
+    out.insert(out.size() - 1, std::string(yaml.find("ipopt") != std::string::npos ? ", max_cpu_time: " : ", max_time: ") + seconds);
+    return out;
   }
 
   static PluginRegistry* registry_;
@@ -69,8 +75,7 @@ TEST_P(SolverRefiners, ConcurrentSolvesFromTwoThreadsGiveTheSameAnswers) {
   // Time limits (Ipopt's CPU time, NLopt's wall time) would make the answer depend on the
   // machine's speed and load (sanitizer builds hit them): only iteration and tolerance limits
   // may stop the solvers here.
-  std::string yaml = GetParam();
-  yaml.insert(yaml.size() - 1, yaml.find("ipopt") != std::string::npos ? ", max_cpu_time: 1000" : ", max_time: 0");
+  const std::string yaml = with_time_limit(GetParam(), "1000");
   const Refinement alone = make(yaml)->refine({guidance, field, state_});
   constexpr int kSolves = 6;  // per thread
   std::vector<Refinement> results(2 * kSolves);
@@ -89,6 +94,23 @@ TEST_P(SolverRefiners, ConcurrentSolvesFromTwoThreadsGiveTheSameAnswers) {
     EXPECT_EQ(r.parameters, alone.parameters);
     ASSERT_EQ(r.trajectory.size(), alone.trajectory.size());
     for (std::size_t k = 0; k < r.trajectory.size(); ++k) EXPECT_EQ(r.trajectory.poses[k].y, alone.trajectory.poses[k].y);
+  }
+}
+
+TEST_P(SolverRefiners, TimeLimitsDoNotBindWhereTheRunUsesBudgetsOnly) {
+  // A simulated experiment without measured latency must not depend on the machine's speed:
+  // a limit no solve could meet gives exactly the answer of an unlimited solve.
+  const test::HalfPlaneField field(-0.5, 0.5);
+  const Trajectory guidance = curving_right();
+  const Refinement budgets = make(with_time_limit(GetParam(), "1e-12"), TimeLimits::kBudgetsOnly)->refine({guidance, field, state_});
+  const Refinement unlimited = make(with_time_limit(GetParam(), "1000"))->refine({guidance, field, state_});
+  EXPECT_EQ(budgets.feasible, unlimited.feasible);
+  EXPECT_EQ(budgets.parameters, unlimited.parameters);
+  EXPECT_EQ(budgets.message, unlimited.message);
+  ASSERT_EQ(budgets.trajectory.size(), unlimited.trajectory.size());
+  for (std::size_t k = 0; k < budgets.trajectory.size(); ++k) {
+    EXPECT_EQ(budgets.trajectory.poses[k].x, unlimited.trajectory.poses[k].x);
+    EXPECT_EQ(budgets.trajectory.poses[k].y, unlimited.trajectory.poses[k].y);
   }
 }
 

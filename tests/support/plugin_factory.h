@@ -14,10 +14,11 @@ namespace saferpath::test {
 
 // Creates a plugin of interface T from `yaml` (`{plugin: NAME, ...}` or `NAME`): validated
 // against its schema (ConfigError otherwise), constructed with `robot`, `seed`, `mission`
-// (may be null) and a silent logger. Throws std::logic_error when NAME is not a T.
+// (may be null), `time_limits` and a silent logger. Throws std::logic_error when NAME is not a T.
 template <class T>
 std::unique_ptr<T> make_plugin(const PluginRegistry& registry, const RobotDescription& robot, const std::string& yaml,
-                               std::uint64_t seed, const MissionContext* mission = nullptr) {
+                               std::uint64_t seed, const MissionContext* mission = nullptr,
+                               TimeLimits time_limits = TimeLimits::kEnforced) {
   DiagnosticList diagnostics;
   const std::string key = to_string(T::kKind);
   const PluginBlock block = ParameterValidator(&registry).validate_plugin(ConfigLoader().load_string(yaml, "test.yaml"),
@@ -28,6 +29,7 @@ std::unique_ptr<T> make_plugin(const PluginRegistry& registry, const RobotDescri
   context.registry = &registry;
   context.seed = seed;
   context.mission = mission;
+  context.time_limits = time_limits;
   context.instance = key;
   context.logger = Logger(LogLevel::kOff);
   std::unique_ptr<Stage> stage = registry.create(block, context);

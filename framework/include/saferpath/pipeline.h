@@ -13,6 +13,7 @@
 #include "saferpath/mission.h"
 #include "saferpath/observation.h"
 #include "saferpath/parameters.h"
+#include "saferpath/plugin_context.h"
 #include "saferpath/refiner.h"
 #include "saferpath/robot_description.h"
 #include "saferpath/safety_supervisor.h"
@@ -56,9 +57,11 @@ class Pipeline {
  public:
   // Builds every stage from a validated `pipeline:` section. Throws PluginError/ConfigError.
   // `seed` is the run seed; each stage gets derive_seed(seed, "<key_path>"). `mission` (start,
-  // goal, prior map) is handed to every stage's PluginContext; it may be null.
+  // goal, prior map) is handed to every stage's PluginContext; it may be null. `time_limits`
+  // goes to every stage's PluginContext (kBudgetsOnly: results independent of machine speed).
   Pipeline(const Parameters& pipeline_section, RobotDescription robot, const PluginRegistry& registry, Logger logger,
-           std::uint64_t seed, std::shared_ptr<const MissionContext> mission = nullptr);
+           std::uint64_t seed, std::shared_ptr<const MissionContext> mission = nullptr,
+           TimeLimits time_limits = TimeLimits::kEnforced);
   ~Pipeline();
 
   // Runs the frame-rate stages on `observation` and updates the latest decision.

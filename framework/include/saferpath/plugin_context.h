@@ -16,6 +16,16 @@ namespace saferpath {
 
 class PluginRegistry;
 
+// Whether a wall-clock or CPU-time limit may end a plugin's computation.
+//   kEnforced:    yes (deployment, replay, and simulations that model compute latency): a
+//                 solver's time limit is a real-time safety net, and where it binds the answer
+//                 depends on the machine's speed and load.
+//   kBudgetsOnly: no: the run's results must depend on its configuration and seed only
+//                 (simulated experiments without the measured-latency model). Plugins end
+//                 their computations on iteration/evaluation budgets alone and ignore their
+//                 time-limit parameters (which stay validated).
+enum class TimeLimits { kEnforced, kBudgetsOnly };
+
 // Construction context of one plugin instance. Valid for the duration of the factory call;
 // copy what you keep (the robot description and registry outlive the plugin).
 struct PluginContext {
@@ -25,6 +35,7 @@ struct PluginContext {
   const PluginRegistry* registry = nullptr;    // for sub-plugins; never null in a factory
   std::string instance;                        // key path of the block, e.g. "pipeline.mapper"
   const MissionContext* mission = nullptr;     // the run's task (start, goal, prior map); may be null
+  TimeLimits time_limits = TimeLimits::kEnforced;  // see TimeLimits; inherited by sub-plugins
 
   // Creates the sub-plugin selected by `block` (a kPlugin parameter of this plugin), named
   // "<instance>.<child>", with its own derived seed and logger. Throws PluginError.

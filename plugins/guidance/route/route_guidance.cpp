@@ -28,7 +28,7 @@ class RouteGuidance final : public GuidanceSource {
     s.add_double("clearance_margin", 0.05, "Required prior clearance beyond the footprint's circumscribed radius").unit("m").at_least(0);
     s.add_double("validity_resolution", 0.02, "Distance between clearance checks along a motion").unit("m").greater_than(0);
     s.add_int("max_iterations", 4000, "Planner iterations (the deterministic budget)").at_least(1);
-    s.add_double("planning_time", 5.0, "Wall-clock cap on planning and on simplification each (deterministic only when the iteration budget ends first)").unit("s").greater_than(0);
+    s.add_double("planning_time", 5.0, "Wall-clock cap on planning and on simplification each (deterministic only when the iteration budget ends first; ignored where the run's TimeLimits are budgets only)").unit("s").greater_than(0);
     s.add_double("range", 0.0, "Planner's maximum extension per step (0 = OMPL's default from the map size)").unit("m").at_least(0);
     s.add_double("goal_bias", 0.05, "Probability of sampling the goal").range(0, 1);
     s.add_bool("simplify", true, "Shorten and smooth the route with OMPL's PathSimplifier (re-checked for clearance)");
@@ -64,7 +64,7 @@ class RouteGuidance final : public GuidanceSource {
     settings_.required_clearance = ctx.robot->footprint.circumscribed_radius() + p.get_double("clearance_margin");
     settings_.resolution = p.get_double("validity_resolution");
     settings_.max_iterations = p.get_int("max_iterations");
-    settings_.max_time = p.get_double("planning_time");
+    settings_.max_time = ctx.time_limits == TimeLimits::kEnforced ? p.get_double("planning_time") : 0.0;
     settings_.range = p.get_double("range");
     settings_.goal_bias = p.get_double("goal_bias");
     settings_.simplify = p.get_bool("simplify");

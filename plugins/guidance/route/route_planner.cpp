@@ -232,9 +232,13 @@ PlanResult plan_route(const PriorMap& map, Point2 start, Point2 goal, const Plan
   planner->setup();
 
   const auto budget = static_cast<unsigned int>(settings.max_iterations);
+  // The wall-clock cap, or none (max_time 0: the result depends on the seed only).
+  auto clock_cap = [&settings] {
+    return settings.max_time > 0.0 ? ob::timedPlannerTerminationCondition(settings.max_time)
+                                   : ob::plannerNonTerminatingCondition();
+  };
   const ob::PlannerTerminationCondition ptc = ob::plannerOrTerminationCondition(
-      ob::timedPlannerTerminationCondition(settings.max_time),
-      ob::PlannerTerminationCondition([&iterations, budget] { return iterations() >= budget; }));
+      clock_cap(), ob::PlannerTerminationCondition([&iterations, budget] { return iterations() >= budget; }));
   const ob::PlannerStatus status = planner->solve(ptc);
   if (!pdef->hasExactSolution()) {
     std::ostringstream m;
@@ -249,7 +253,7 @@ PlanResult plan_route(const PriorMap& map, Point2 start, Point2 goal, const Plan
   if (settings.simplify && path.getStateCount() >= 3) {
     SeededSimplifier simplifier(si, pdef->getGoal(), seed32(seed, "route/simplifier"));
     og::PathGeometric simplified(path);
-    simplifier.simplify(simplified, ob::timedPlannerTerminationCondition(settings.max_time));
+    simplifier.simplify(simplified, clock_cap());
     const std::vector<Point2> candidate = vertices(simplified);
     if (polyline_clear(map, candidate, required, settings.resolution) && norm(candidate.back() - goal) < 1e-9 &&
         norm(candidate.front() - start) < 1e-9) {

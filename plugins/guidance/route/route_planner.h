@@ -18,7 +18,7 @@ struct PlannerSettings {
   double range = 0.0;               // metres: planner's maximum extension (0 = OMPL's default)
   double goal_bias = 0.05;          // probability of sampling the goal
   std::int64_t max_iterations = 4000;  // planner iterations (the deterministic budget)
-  double max_time = 5.0;            // seconds: wall-clock cap (ends the search only if hit first)
+  double max_time = 5.0;            // seconds: wall-clock cap (ends the search only if hit first); 0 = none
   bool simplify = true;             // OMPL PathSimplifier (shortcut, B-spline) afterwards
   double interpolation_step = 0.05; // metres between the returned path points
   double bounds_margin = 1.0;       // metres added around map bounds, start and goal

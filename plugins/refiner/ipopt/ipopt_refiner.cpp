@@ -25,7 +25,7 @@ class IpoptRefiner final : public Refiner {
     s.add_double("safety_weight", 50.0, "lambda_s: weight of the summed tube scores").at_least(0);
     s.add_double("control_weight", 0.01, "Weight of |u|^2 (keeps the problem well posed)").at_least(0);
     s.add_int("max_iterations", 100, "Ipopt iteration limit per frame").range(1, 100000);
-    s.add_double("max_cpu_time", 1.0, "Ipopt CPU-time limit per frame (when it binds, the answer depends on the machine's speed)").unit("s").greater_than(0);
+    s.add_double("max_cpu_time", 1.0, "Ipopt CPU-time limit per frame (when it binds, the answer depends on the machine's speed; ignored where the run's TimeLimits are budgets only)").unit("s").greater_than(0);
     s.add_double("tolerance", 1e-4, "Ipopt convergence tolerance").greater_than(0);
     s.add_bool("warm_start", true, "Start from the previous solution shifted by one step");
     add_tube_parameters(s);
@@ -52,7 +52,7 @@ class IpoptRefiner final : public Refiner {
     o.SetStringValue("linear_solver", "mumps");
     o.SetStringValue("hessian_approximation", "limited-memory");
     o.SetIntegerValue("max_iter", static_cast<int>(p.get_int("max_iterations")));
-    o.SetNumericValue("max_cpu_time", p.get_double("max_cpu_time"));
+    if (context.time_limits == TimeLimits::kEnforced) o.SetNumericValue("max_cpu_time", p.get_double("max_cpu_time"));
     o.SetNumericValue("tol", p.get_double("tolerance"));
     o.SetStringValue("mu_strategy", "adaptive");
     o.SetNumericValue("acceptable_tol", 1e-2);  // the score field is only piecewise smooth

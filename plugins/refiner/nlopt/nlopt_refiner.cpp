@@ -59,7 +59,7 @@ class NloptRefiner final : public Refiner {
     ParameterSchema s;
     s.add_enum("algorithm", "cobyla", {"cobyla", "isres", "direct_l", "sbplx"}, "NLopt algorithm");
     s.add_int("max_evaluations", 1000, "Objective evaluations per frame").range(1, 1000000);
-    s.add_double("max_time", 0.05, "Wall-time limit per frame (0 = none; when it binds, the answer depends on the machine's speed and load)").unit("s").at_least(0);
+    s.add_double("max_time", 0.05, "Wall-time limit per frame (0 = none; when it binds, the answer depends on the machine's speed and load; ignored where the run's TimeLimits are budgets only)").unit("s").at_least(0);
     s.add_double("xtol_rel", 1e-4, "Relative tolerance on W").greater_than(0);
     s.add_double("initial_step", 0.2, "Initial step of the local algorithms").greater_than(0);
     s.add_bool("warm_start", true, "Start from the previous frame's solution");
@@ -72,7 +72,7 @@ class NloptRefiner final : public Refiner {
       : objective_(scaling_objective_settings(p, *context.robot)),
         algorithm_(p.get_enum("algorithm")),
         max_evaluations_(static_cast<int>(p.get_int("max_evaluations"))),
-        max_time_(p.get_double("max_time")),
+        max_time_(context.time_limits == TimeLimits::kEnforced ? p.get_double("max_time") : 0.0),
         xtol_(p.get_double("xtol_rel")),
         step_(p.get_double("initial_step")),
         bounds_(p.get_doubles("scale_bounds")),

@@ -135,7 +135,7 @@ class IpoptSolver final : public MpcSolver {
     o.SetStringValue("linear_solver", "mumps");
     o.SetStringValue("hessian_approximation", exact_hessian ? "exact" : "limited-memory");
     o.SetIntegerValue("max_iter", limits.max_iterations);
-    o.SetNumericValue("max_cpu_time", limits.max_time);
+    if (limits.max_time > 0) o.SetNumericValue("max_cpu_time", limits.max_time);
     o.SetNumericValue("tol", limits.tolerance);
     initialized_ = app_->Initialize("") == Ipopt::Solve_Succeeded;
   }

@@ -44,7 +44,7 @@ ParameterSchema mpc_schema() {
                "the effective max_linear_velocity if absent (capped by it)")
       .unit("m/s").greater_than(0).optional();
   s.add_int("max_iterations", 100, "Solver iteration limit (SLSQP: cost evaluations; Ipopt: iterations)").at_least(1);
-  s.add_double("max_solve_time", 0.05, "Solver time limit (SLSQP wall time, Ipopt CPU time)").unit("s").greater_than(0);
+  s.add_double("max_solve_time", 0.05, "Solver time limit (SLSQP wall time, Ipopt CPU time; ignored where the run's TimeLimits are budgets only)").unit("s").greater_than(0);
   s.add_double("tolerance", 1e-6, "SLSQP: relative cost tolerance; Ipopt: `tol` on the scaled NLP error").greater_than(0);
   s.add_bool("warm_start", true, "Start from the previous solution shifted by one step (reset() clears it)");
   s.add_bool("accept_limit_reached", true,
@@ -52,7 +52,7 @@ ParameterSchema mpc_schema() {
   return s;
 }
 
-MpcSettings read_mpc_settings(const Parameters& p, const RobotDescription& robot) {
+MpcSettings read_mpc_settings(const Parameters& p, const RobotDescription& robot, TimeLimits time_limits) {
   MpcSettings s;
   s.horizon = static_cast<int>(p.get_int("horizon"));
   s.dt = p.get_double("dt");
@@ -78,7 +78,7 @@ MpcSettings read_mpc_settings(const Parameters& p, const RobotDescription& robot
     s.backend = p.get_enum("ipopt_hessian") == "exact" ? Backend::kIpoptExact : Backend::kIpoptLimitedMemory;
   }
   s.limits.max_iterations = static_cast<int>(p.get_int("max_iterations"));
-  s.limits.max_time = p.get_double("max_solve_time");
+  s.limits.max_time = time_limits == TimeLimits::kEnforced ? p.get_double("max_solve_time") : 0.0;
   s.limits.tolerance = p.get_double("tolerance");
   s.warm_start = p.get_bool("warm_start");
   s.accept_limit_reached = p.get_bool("accept_limit_reached");

@@ -6,6 +6,7 @@
 
 #include "mpc_solver.h"
 #include "saferpath/parameters.h"
+#include "saferpath/plugin_context.h"
 #include "saferpath/robot_description.h"
 #include "unicycle_shooting.h"
 
@@ -39,7 +40,9 @@ ParameterSchema mpc_schema();
 
 // Reads validated parameters and intersects the limits with `robot`'s. Throws ConfigError
 // (via Parameters::fail) for combinations the schema cannot check (e.g. min_v > max_v).
-MpcSettings read_mpc_settings(const Parameters& p, const RobotDescription& robot);
+// With TimeLimits::kBudgetsOnly the solver time limit is 0 (none): iterations alone end a solve.
+MpcSettings read_mpc_settings(const Parameters& p, const RobotDescription& robot,
+                              TimeLimits time_limits = TimeLimits::kEnforced);
 
 // "slsqp", "ipopt-exact", "ipopt-lbfgs".
 const char* to_string(Backend backend);

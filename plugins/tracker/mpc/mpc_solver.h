@@ -12,7 +12,7 @@ namespace saferpath::mpc {
 // Limits shared by every back end.
 struct SolverLimits {
   int max_iterations = 100;     // >= 1
-  double max_time = 0.05;       // s of solver time, > 0
+  double max_time = 0.05;       // s of solver time, >= 0 (0 = no time limit)
   double tolerance = 1e-6;      // relative tolerance on the cost (NLopt) / NLP error (Ipopt), > 0
 };
 

@@ -67,7 +67,7 @@ std::unique_ptr<MpcSolver> make_solver(const MpcSettings& s) {
 }  // namespace
 
 MpcTracker::MpcTracker(const Parameters& parameters, const PluginContext& context)
-    : settings_(read_mpc_settings(parameters, *context.robot)),
+    : settings_(read_mpc_settings(parameters, *context.robot, context.time_limits)),
       limits_(settings_.limits_as_robot(*context.robot)),
       logger_(context.logger),
       solver_(make_solver(settings_)) {}
