@@ -121,6 +121,7 @@ void BM_MpSvesVersusIpopt200Cases(benchmark::State& state) {
   for (auto _ : state) {
     double t_sves = 0, t_ipopt = 0;
     int f_sves = 0, f_ipopt = 0, recheck_failures = 0;
+    double ipopt_iterations = 0, ipopt_lookups = 0;
     for (const Case& c : cases) {
       auto t0 = Clock::now();
       const Refinement a = sves->refine({c.guidance, *c.field, s});
@@ -129,6 +130,8 @@ void BM_MpSvesVersusIpopt200Cases(benchmark::State& state) {
       auto t2 = Clock::now();
       t_sves += std::chrono::duration<double>(t1 - t0).count();
       t_ipopt += std::chrono::duration<double>(t2 - t1).count();
+      ipopt_iterations += b.iterations;
+      ipopt_lookups += static_cast<double>(b.evaluations);
       for (const Refinement* r : {&a, &b}) {
         if (!r->feasible) continue;
         (r == &a ? f_sves : f_ipopt) += 1;
@@ -141,6 +144,8 @@ void BM_MpSvesVersusIpopt200Cases(benchmark::State& state) {
     state.counters["mp_sves_ms_per_case"] = 1e3 * t_sves / 200.0;
     state.counters["ipopt_ms_per_case"] = 1e3 * t_ipopt / 200.0;
     state.counters["speedup"] = t_ipopt / t_sves;
+    state.counters["ipopt_iterations_per_case"] = ipopt_iterations / 200.0;
+    state.counters["ipopt_lookups_per_case"] = ipopt_lookups / 200.0;
     state.counters["recheck_failures"] = recheck_failures;
   }
 }

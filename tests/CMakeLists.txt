@@ -90,7 +90,7 @@ add_dependencies(experiment_tests saferpath_guidance_fixed saferpath_mapper_tsm 
                  saferpath_refiner_mp_sves saferpath_supervisor_emergency_indicator saferpath_tracker_mpc saferpath_tracker_pd)
 
 # Guidance for simulated experiments: `route` (OMPL; its planner compiled in directly) and `explore`.
-saferpath_add_test(guidance_tests LABELS core SOURCES plugins/route_guidance_test.cpp plugins/explore_guidance_test.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/route_planner.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/ompl_log_router.cpp LINK saferpath::sim saferpath_ompl)
+saferpath_add_test(guidance_tests LABELS core SOURCES plugins/route_guidance_test.cpp plugins/route_plan_cache_test.cpp plugins/explore_guidance_test.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/route_planner.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/plan_cache.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/ompl_log_router.cpp LINK saferpath::sim saferpath_ompl)
 target_include_directories(guidance_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/guidance/route)
 add_dependencies(guidance_tests saferpath_guidance_route saferpath_guidance_explore)
 

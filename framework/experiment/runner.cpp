@@ -91,9 +91,14 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
 
   std::mutex mutex;
   std::vector<std::optional<TrialResult>> finished(tasks.size());
-  // Solvability is a property of the trial's world: once per trial, whichever worker needs it first.
-  std::vector<std::once_flag> solvable_once(static_cast<std::size_t>(spec.trials));
-  std::vector<char> solvable(static_cast<std::size_t>(spec.trials), 0);
+  // The world, mission (one prior map object, so route plans are shared) and solvability of a
+  // trial: built once, by whichever worker needs it first, and released when the trial's last
+  // pending method has finished.
+  const std::size_t trial_count = static_cast<std::size_t>(spec.trials);
+  std::vector<std::once_flag> world_once(trial_count);
+  std::vector<std::shared_ptr<const TrialWorld>> worlds(trial_count);
+  std::vector<int> pending(trial_count, 0);
+  for (const Task& task : tasks) ++pending[static_cast<std::size_t>(task.trial)];
   std::size_t written = 0;
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
@@ -139,11 +144,21 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
             task.trial < spec.frames.first_trial + spec.frames.trials)
           observer = FrameFigureWriter(spec, (out / "frames" / spec.methods[task.method].name /
                                               ("trial_" + std::to_string(task.trial))).string());
-        std::call_once(solvable_once[static_cast<std::size_t>(task.trial)],
-                       [&] { solvable[static_cast<std::size_t>(task.trial)] = trial_solvable(spec, task.trial); });
-        TrialResult r = run_trial(spec, task.method, task.trial, registry, logger, observer,
-                                  solvable[static_cast<std::size_t>(task.trial)] != 0);
+        const std::size_t t = static_cast<std::size_t>(task.trial);
+        std::shared_ptr<const TrialWorld> world;
+        std::call_once(world_once[t], [&] {
+          std::shared_ptr<const TrialWorld> built = make_trial_world(spec, task.trial);
+          std::lock_guard<std::mutex> lock(mutex);
+          worlds[t] = std::move(built);
+        });
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          world = worlds[t];
+        }
+        TrialResult r = run_trial(spec, task.method, task.trial, registry, logger, observer, world);
+        world.reset();
         std::lock_guard<std::mutex> lock(mutex);
+        if (--pending[t] == 0) worlds[t].reset();
         finished[i] = std::move(r);
         // Write the finished prefix in task order: the files do not depend on the job count.
         while (written < tasks.size() && finished[written]) {

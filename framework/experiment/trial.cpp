@@ -1,6 +1,7 @@
 #include "saferpath/experiment/trial.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "saferpath/pipeline.h"
 #include "saferpath/random.h"
@@ -24,10 +25,7 @@ bool succeeded(const ExperimentSpec& spec, Point2 p) {
   return !spec.region.contains(p);
 }
 
-}  // namespace
-
-bool trial_solvable(const ExperimentSpec& spec, int index) {
-  const sim::World world = sim::World::from_parameters(spec.scene, trial_seed(spec.seed, index));
+bool solvable_in(const ExperimentSpec& spec, const sim::World& world) {
   Bounds2 area = world.bounds();
   area = area.united({spec.start.position(), spec.start.position()});
   if (spec.has_goal) area = area.united({spec.goal, spec.goal});
@@ -37,19 +35,36 @@ bool trial_solvable(const ExperimentSpec& spec, int index) {
                         [&](Point2 p) { return succeeded(spec, p); });
 }
 
-TrialResult run_trial(const ExperimentSpec& spec, std::size_t method_index, int index,
-                      const PluginRegistry& registry, const Logger& logger, const FrameObserver& on_frame,
-                      std::optional<bool> solvable) {
-  const MethodSpec& method = spec.methods.at(method_index);
-  const std::uint64_t seed = trial_seed(spec.seed, index);
-  // Paired trials: the world depends on the trial only, never on the method.
-  const sim::World world = sim::World::from_parameters(spec.scene, seed);
+}  // namespace
 
+bool trial_solvable(const ExperimentSpec& spec, int index) {
+  return solvable_in(spec, sim::World::from_parameters(spec.scene, trial_seed(spec.seed, index)));
+}
+
+std::shared_ptr<const TrialWorld> make_trial_world(const ExperimentSpec& spec, int index) {
+  auto trial = std::make_shared<TrialWorld>();
+  trial->index = index;
+  // Paired trials: the world depends on the trial only, never on the method.
+  trial->world = sim::World::from_parameters(spec.scene, trial_seed(spec.seed, index));
   auto mission = std::make_shared<MissionContext>();
   mission->start = spec.start;
   if (spec.has_goal) mission->goal = spec.goal;
   mission->goal_tolerance = spec.goal_tolerance;
-  mission->prior = std::make_shared<sim::WorldPriorMap>(world);
+  mission->prior = std::make_shared<sim::WorldPriorMap>(trial->world);
+  trial->mission = std::move(mission);
+  trial->solvable = solvable_in(spec, trial->world);
+  return trial;
+}
+
+TrialResult run_trial(const ExperimentSpec& spec, std::size_t method_index, int index,
+                      const PluginRegistry& registry, const Logger& logger, const FrameObserver& on_frame,
+                      std::shared_ptr<const TrialWorld> shared) {
+  const MethodSpec& method = spec.methods.at(method_index);
+  const std::uint64_t seed = trial_seed(spec.seed, index);
+  if (shared == nullptr) shared = make_trial_world(spec, index);
+  if (shared->index != index) throw std::invalid_argument("run_trial: the shared world is another trial's");
+  const sim::World& world = shared->world;
+  const std::shared_ptr<const MissionContext>& mission = shared->mission;
   // Solver time limits bind only where compute time is part of the experiment (measured
   // latency); otherwise the results depend on the configuration and seed alone.
   const TimeLimits time_limits =
@@ -71,7 +86,7 @@ TrialResult run_trial(const ExperimentSpec& spec, std::size_t method_index, int 
   r.trial = index;
   r.seed = seed;
   r.outcome = "timeout";
-  r.solvable = solvable ? *solvable : trial_solvable(spec, index);
+  r.solvable = shared->solvable;
   const double dt = options.physics_step;
   const long steps = static_cast<long>(std::ceil(spec.time_limit / dt));
   const double frame_period = 1.0 / spec.frame_rate, control_period = 1.0 / spec.control_rate;

@@ -39,9 +39,9 @@ struct ObstacleGrid {
   const std::uint32_t* cell_begin(int ix, int iy) const { return items.data() + offsets[iy * nx + ix]; }
   const std::uint32_t* cell_end(int ix, int iy) const { return items.data() + offsets[iy * nx + ix + 1]; }
 
-  // The obstacle of `layers` minimising distance(obstacle) — a signed distance from a query
-  // shape centred at `centre` that is at least (distance from centre) - extent — searching
-  // rings of cells outward until no farther cell can hold a nearer one.
+  // The obstacle of `layers` minimising distance(index) — the signed distance from a query
+  // shape centred at `centre` to obstacles[index], at least (distance from centre) - extent —
+  // searching rings of cells outward until no farther cell can hold a nearer one.
   template <class Distance>
   Nearest nearest(Point2 centre, double extent, LayerSet layers, const std::vector<Obstacle>& obstacles,
                   Distance&& distance) const {
@@ -52,9 +52,8 @@ struct ObstacleGrid {
     auto visit = [&](int ix, int iy) {
       if (ix < 0 || iy < 0 || ix >= nx || iy >= ny) return;
       for (const std::uint32_t* it = cell_begin(ix, iy); it != cell_end(ix, iy); ++it) {
-        const Obstacle& o = obstacles[*it];
-        if (!layers.contains(o.layer)) continue;
-        const double d = distance(o);
+        if (!layers.contains(obstacles[*it].layer)) continue;
+        const double d = distance(*it);
         if (d < best.distance) best = {d, static_cast<int>(*it)};
       }
     };

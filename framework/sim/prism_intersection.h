@@ -2,6 +2,9 @@
 // Internal: the first intersection of a 3-D ray with an obstacle extruded from z = 0 to its
 // height.
 
+#include <algorithm>
+#include <cmath>
+
 #include "saferpath/sim/obstacle.h"
 #include "saferpath/sim/ray.h"
 
@@ -17,6 +20,17 @@ struct Prism {
   bool cylinder = false;
 
   static Prism of(const Obstacle& o);
+
+  // 2-D signed distance from `p` to the outline (> 0 outside): Obstacle::signed_distance
+  // without its trigonometry per call.
+  double outline_distance(Point2 p) const {
+    const double dx = p.x - centre.x, dy = p.y - centre.y;
+    if (cylinder) return std::sqrt(dx * dx + dy * dy) - radius;
+    const double lx = std::abs(cos_yaw * dx + sin_yaw * dy) - half_x;
+    const double ly = std::abs(-sin_yaw * dx + cos_yaw * dy) - half_y;
+    const double ox = std::max(lx, 0.0), oy = std::max(ly, 0.0);
+    return std::sqrt(ox * ox + oy * oy) + std::min(std::max(lx, ly), 0.0);
+  }
 };
 
 // Intersects origin + t * direction (t >= 0) with the solid `prism`. On a hit

@@ -65,21 +65,23 @@ Bounds2 World::bounds(LayerSet layers) const {
 
 double World::clearance(Point2 p, LayerSet layers) const {
   if (!is_finite(p)) return std::numeric_limits<double>::quiet_NaN();  // never "far from everything"
-  return data_->grid.nearest(p, 0.0, layers, data_->obstacles, [&](const Obstacle& o) { return o.signed_distance(p); })
+  const std::vector<detail::Prism>& prisms = data_->grid.prisms;
+  return data_->grid.nearest(p, 0.0, layers, data_->obstacles, [&](std::uint32_t i) { return prisms[i].outline_distance(p); })
       .distance;
 }
 
 Nearest World::nearest_to_footprint(const Pose2& pose, const Footprint& footprint, LayerSet layers) const {
   if (!is_finite(pose)) return {std::numeric_limits<double>::quiet_NaN(), -1};
   if (footprint.shape == Footprint::Shape::kCircle) {
+    const std::vector<detail::Prism>& prisms = data_->grid.prisms;
     Nearest n = data_->grid.nearest(pose.position(), 0.0, layers, data_->obstacles,
-                                    [&](const Obstacle& o) { return o.signed_distance(pose.position()); });
+                                    [&](std::uint32_t i) { return prisms[i].outline_distance(pose.position()); });
     n.distance -= footprint.radius;
     return n;
   }
   const Obstacle outline = footprint_outline(pose, footprint);
   return data_->grid.nearest(pose.position(), footprint.circumscribed_radius(), layers, data_->obstacles,
-                             [&](const Obstacle& o) { return outline_distance(outline, o); });
+                             [&](std::uint32_t i) { return outline_distance(outline, data_->obstacles[i]); });
 }
 
 double World::footprint_clearance(const Pose2& pose, const Footprint& footprint, LayerSet layers) const {

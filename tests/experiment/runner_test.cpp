@@ -8,6 +8,7 @@
 
 #include "saferpath/experiment/records.h"
 #include "saferpath/experiment/runner.h"
+#include "saferpath/experiment/trial.h"
 
 namespace saferpath::experiment {
 namespace {
@@ -75,6 +76,20 @@ TEST_F(Runner, SolverTimeLimitsDoNotChangeRecordsWithoutMeasuredLatency) {
             "methods.saferpath.pipeline.guidance.planning_time=1e-12"}),
       "tiny", 1);
   EXPECT_EQ(read(dir_ / "default" / "trials.jsonl"), read(dir_ / "tiny" / "trials.jsonl"));
+}
+
+TEST_F(Runner, AStandAloneTrialGivesTheRecordOfTheRunnersSharedWorld) {
+  // The runner builds each trial's world once and shares it (and one route plan) between the
+  // methods; a trial run on its own builds everything itself and must give the same record.
+  const ExperimentDocument doc = load({"trials=1"});
+  run(doc, "run", 1);
+  std::istringstream lines(read(dir_ / "run" / "trials.jsonl"));
+  std::string baseline, saferpath;
+  std::getline(lines, baseline);
+  std::getline(lines, saferpath);
+  const TrialResult alone = run_trial(doc.spec, 1, 0, registry_, Logger(LogLevel::kOff));
+  EXPECT_EQ(alone.record.method, "saferpath");
+  EXPECT_EQ(to_json_line(alone.record), saferpath);
 }
 
 TEST_F(Runner, ResumedRunMatchesAnUninterruptedOne) {

@@ -12,6 +12,7 @@
 
 #include "saferpath/ornstein_uhlenbeck.h"
 #include "route_follower.h"
+#include "plan_cache.h"
 #include "route_planner.h"
 #include "saferpath/guidance_source.h"
 #include "saferpath/plugin.h"
@@ -122,8 +123,12 @@ class RouteGuidance final : public GuidanceSource {
     if (!mission_->prior)
       throw std::runtime_error("route guidance needs the mission's prior map to plan on; the mission has none");
     planned_ = true;
-    const route::PlanResult r =
-        route::plan_route(*mission_->prior, mission_->start.position(), *mission_->goal, settings_, seed_, logger_);
+    // Every method of a trial plans on the same prior map object with the same seed: they share
+    // one plan (exact, docs/algorithms.md).
+    const route::PlanKey key{mission_->start.position(), *mission_->goal, settings_, seed_};
+    const route::PlanResult r = route::PlanCache::shared().get(mission_->prior, key, [&] {
+      return route::plan_route(*mission_->prior, key.start, key.goal, settings_, seed_, logger_);
+    });
     if (!r.ok) {
       failure_ = "route planning failed: " + r.message;
       logger_.error(failure_);

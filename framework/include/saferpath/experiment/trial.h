@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "saferpath/experiment/experiment_spec.h"
 #include "saferpath/observation.h"
 #include "saferpath/pipeline.h"
+#include "saferpath/sim/world.h"
 #include "saferpath/stage_timings.h"
 
 namespace saferpath::experiment {
@@ -61,12 +63,27 @@ using FrameObserver = std::function<void(const Observation&, const FrameReport&)
 // the world, the start, the goal or region, plus 1 m. The same for every method; ~50 ms.
 bool trial_solvable(const ExperimentSpec& spec, int index);
 
+// What every method of one trial shares: the world (drawn from the trial seed), the mission on
+// it (start, goal, and the world's prior layer as one PriorMap object — so the methods' `route`
+// guidance plans once, plugins/guidance/route/plan_cache.h) and the trial's solvability.
+// Immutable; shared between threads.
+struct TrialWorld {
+  int index = 0;
+  sim::World world;
+  std::shared_ptr<const MissionContext> mission;
+  bool solvable = true;  // trial_solvable()
+};
+
+// Builds trial `index`'s TrialWorld (solvability included, ~50 ms).
+std::shared_ptr<const TrialWorld> make_trial_world(const ExperimentSpec& spec, int index);
+
 // Runs method `method` of `spec` on trial `index`. Configuration problems throw; run-time
 // failures of stages are part of the result (the pipeline stops the robot). `on_frame`, when
-// set, sees every frame. `solvable`: the trial's trial_solvable() when the caller already has
-// it (the runner computes it once per trial, not once per method); computed when absent.
+// set, sees every frame. `shared`: the trial's make_trial_world() when the caller has it (the
+// runner builds it once per trial, not once per method); built here when null. The record is
+// the same either way.
 TrialResult run_trial(const ExperimentSpec& spec, std::size_t method, int index, const PluginRegistry& registry,
                       const Logger& logger, const FrameObserver& on_frame = {},
-                      std::optional<bool> solvable = std::nullopt);
+                      std::shared_ptr<const TrialWorld> shared = nullptr);
 
 }  // namespace saferpath::experiment
