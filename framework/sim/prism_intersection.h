@@ -25,11 +25,19 @@ struct Prism {
   // without its trigonometry per call.
   double outline_distance(Point2 p) const {
     const double dx = p.x - centre.x, dy = p.y - centre.y;
-    if (cylinder) return std::sqrt(dx * dx + dy * dy) - radius;
+    if (cylinder) return length(dx, dy) - radius;
     const double lx = std::abs(cos_yaw * dx + sin_yaw * dy) - half_x;
     const double ly = std::abs(-sin_yaw * dx + cos_yaw * dy) - half_y;
-    const double ox = std::max(lx, 0.0), oy = std::max(ly, 0.0);
-    return std::sqrt(ox * ox + oy * oy) + std::min(std::max(lx, ly), 0.0);
+    return length(std::max(lx, 0.0), std::max(ly, 0.0)) + std::min(std::max(lx, ly), 0.0);
+  }
+
+ private:
+  // |(x, y)|: the plain square root where it cannot overflow (any distance in a world of
+  // metres), std::hypot's careful one beyond.
+  static double length(double x, double y) {
+    constexpr double kSafe = 1e150;
+    if (std::abs(x) < kSafe && std::abs(y) < kSafe) return std::sqrt(x * x + y * y);
+    return std::hypot(x, y);
   }
 };
 
