@@ -86,6 +86,11 @@ add_dependencies(solver_refiner_tests saferpath_refiner_nlopt saferpath_refiner_
 
 # The experiment runner (closed-loop trials in the simulator, results folders).
 saferpath_add_test(experiment_tests LABELS core SOURCES experiment/runner_test.cpp LINK saferpath::experiment)
+# Forked worker processes, in a program of their own (fork copies only the calling thread).
+saferpath_add_test(worker_process_tests LABELS core SOURCES experiment/worker_processes_test.cpp LINK saferpath::experiment)
+target_include_directories(worker_process_tests PRIVATE ${PROJECT_SOURCE_DIR}/framework/experiment)
+add_dependencies(worker_process_tests saferpath_guidance_route saferpath_mapper_tsm saferpath_depth_sim_depth
+                 saferpath_refiner_mp_sves saferpath_supervisor_emergency_indicator saferpath_tracker_mpc saferpath_tracker_pd)
 add_dependencies(experiment_tests saferpath_guidance_fixed saferpath_mapper_tsm saferpath_depth_sim_depth
                  saferpath_refiner_mp_sves saferpath_supervisor_emergency_indicator saferpath_tracker_mpc saferpath_tracker_pd)
 

@@ -17,6 +17,10 @@ int run(const Arguments& args) {
       experiment::load_experiment(args.positional[0], args.values("--set"), registry);
   experiment::RunOptions options;
   options.jobs = static_cast<int>(args.integer("--jobs", 1, 1, 256));
+  const std::string workers = args.value("--workers", "threads");
+  if (workers != "threads" && workers != "processes")
+    throw UsageError("--workers must be 'threads' or 'processes', not '" + workers + "'");
+  options.workers = workers == "processes" ? experiment::Workers::kProcesses : experiment::Workers::kThreads;
   if (args.has("--trials")) options.trials = static_cast<int>(args.integer("--trials", 1, 1, 1000000));
   options.out_dir = args.value("--out", (std::filesystem::path("results") / doc.spec.name).string());
   options.resume = args.has("--resume");

@@ -1,6 +1,7 @@
 #include "saferpath/experiment/runner.h"
 
 #include <nlohmann/json.hpp>
+#include <opencv2/core/utility.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -19,6 +20,7 @@
 #include "saferpath/experiment/figures.h"
 #include "saferpath/experiment/records.h"
 #include "saferpath/version.h"
+#include "worker_processes.h"
 
 namespace saferpath::experiment {
 namespace fs = std::filesystem;
@@ -129,66 +131,106 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
     }
   };
 
-  const auto worker = [&] {
-    while (true) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= tasks.size()) return;
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (failure) return;
-      }
-      try {
-        const Task& task = tasks[i];
-        FrameObserver observer;
-        if (options.figures && task.trial >= spec.frames.first_trial &&
-            task.trial < spec.frames.first_trial + spec.frames.trials)
-          observer = FrameFigureWriter(spec, (out / "frames" / spec.methods[task.method].name /
-                                              ("trial_" + std::to_string(task.trial))).string());
-        const std::size_t t = static_cast<std::size_t>(task.trial);
-        std::shared_ptr<const TrialWorld> world;
-        std::call_once(world_once[t], [&] {
-          std::shared_ptr<const TrialWorld> built = make_trial_world(spec, task.trial);
-          std::lock_guard<std::mutex> lock(mutex);
-          worlds[t] = std::move(built);
-        });
-        {
-          std::lock_guard<std::mutex> lock(mutex);
-          world = worlds[t];
-        }
-        TrialResult r = run_trial(spec, task.method, task.trial, registry, logger, observer, world);
-        world.reset();
-        std::lock_guard<std::mutex> lock(mutex);
-        if (--pending[t] == 0) worlds[t].reset();
-        finished[i] = std::move(r);
-        // Write the finished prefix in task order: the files do not depend on the job count.
-        while (written < tasks.size() && finished[written]) {
-          const TrialResult& w = *finished[written];
-          trial_file.append(to_json_line(w.record));
-          timing_file.append(to_json_line(w.timings));
-          tally[w.record.method].first += w.record.success ? 1 : 0;
-          tally[w.record.method].second += 1;
-          records.push_back(w.record);
-          timings.push_back(w.timings);
-          finished[written].reset();
-          ++written;
-          ++result.trials_run;
-        }
-        const auto now = std::chrono::steady_clock::now();
-        if (options.progress_bar || now - last_report > std::chrono::seconds(5) || written == tasks.size()) {
-          report(written == tasks.size());
-          last_report = now;
-        }
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-        return;
-      }
+  // One (method, trial) pair, with the trial's shared world (built by the first of its methods).
+  const auto run_task = [&](std::size_t i) {
+    const Task& task = tasks[i];
+    FrameObserver observer;
+    if (options.figures && task.trial >= spec.frames.first_trial && task.trial < spec.frames.first_trial + spec.frames.trials)
+      observer = FrameFigureWriter(spec, (out / "frames" / spec.methods[task.method].name /
+                                          ("trial_" + std::to_string(task.trial))).string());
+    const std::size_t t = static_cast<std::size_t>(task.trial);
+    std::shared_ptr<const TrialWorld> world;
+    std::call_once(world_once[t], [&] {
+      std::shared_ptr<const TrialWorld> built = make_trial_world(spec, task.trial);
+      std::lock_guard<std::mutex> lock(mutex);
+      worlds[t] = std::move(built);
+    });
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      world = worlds[t];
+    }
+    TrialResult r = run_trial(spec, task.method, task.trial, registry, logger, observer, world);
+    world.reset();
+    std::lock_guard<std::mutex> lock(mutex);
+    if (--pending[t] == 0) worlds[t].reset();
+    return r;
+  };
+  // Keeps a finished pair and writes the finished prefix in task order (the files do not
+  // depend on the job count or the workers). Called with `mutex` held.
+  const auto finish = [&](std::size_t i, TrialResult r) {
+    finished[i] = std::move(r);
+    while (written < tasks.size() && finished[written]) {
+      const TrialResult& w = *finished[written];
+      trial_file.append(to_json_line(w.record));
+      timing_file.append(to_json_line(w.timings));
+      tally[w.record.method].first += w.record.success ? 1 : 0;
+      tally[w.record.method].second += 1;
+      records.push_back(w.record);
+      timings.push_back(w.timings);
+      finished[written].reset();
+      ++written;
+      ++result.trials_run;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (options.progress_bar || now - last_report > std::chrono::seconds(5) || written == tasks.size()) {
+      report(written == tasks.size());
+      last_report = now;
     }
   };
-  std::vector<std::thread> threads;
+
   const int jobs = std::max(1, options.jobs);
-  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-  for (std::thread& t : threads) t.join();
+  if (options.workers == Workers::kProcesses) {
+    // A unit of work is a whole trial (its pending methods, in order): the methods share the
+    // trial's world and route plan inside one worker.
+    std::vector<std::vector<std::size_t>> units;
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      if (units.empty() || tasks[units.back().front()].trial != tasks[i].trial) units.emplace_back();
+      units.back().push_back(i);
+    }
+    const auto work = [&](std::size_t unit) {
+      cv::setNumThreads(1);  // one core per worker process
+      std::string reply;
+      for (std::size_t i : units[unit]) {
+        const TrialResult r = run_task(i);
+        reply += to_json_line(r.record) + "\n" + to_json_line(r.timings) + "\n";
+      }
+      return reply;
+    };
+    run_in_worker_processes(jobs, units.size(), work, [&](std::size_t unit, const std::string& reply) {
+      std::istringstream lines(reply);
+      for (std::size_t i : units[unit]) {
+        std::string record_line, timing_line;
+        std::getline(lines, record_line);
+        std::getline(lines, timing_line);
+        TrialResult r{trial_record_from_json(record_line), trial_timings_from_json(timing_line)};
+        std::lock_guard<std::mutex> lock(mutex);
+        finish(i, std::move(r));
+      }
+    });
+  } else {
+    const auto worker = [&] {
+      while (true) {
+        const std::size_t i = next.fetch_add(1);
+        if (i >= tasks.size()) return;
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          if (failure) return;
+        }
+        try {
+          TrialResult r = run_task(i);
+          std::lock_guard<std::mutex> lock(mutex);
+          finish(i, std::move(r));
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(mutex);
+          if (!failure) failure = std::current_exception();
+          return;
+        }
+      }
+    };
+    std::vector<std::thread> threads;
+    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+    for (std::thread& t : threads) t.join();
+  }
   if (failure) std::rethrow_exception(failure);
 
   result.summaries = summarize(spec, records, timings);
@@ -207,6 +249,7 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
                              {"trial_seeds", nlohmann::json::array()},
                              {"plugin_libraries", options.plugin_libraries},
                              {"jobs", jobs},
+                             {"workers", options.workers == Workers::kProcesses ? "processes" : "threads"},
                              {"host_threads", std::thread::hardware_concurrency()}};
   for (int t = 0; t < spec.trials; ++t) manifest["trial_seeds"].push_back(trial_seed(spec.seed, t));
   write_file(out / "manifest.json", manifest.dump(2) + "\n");

@@ -49,6 +49,10 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_NE(h.output.find("exit codes"), std::string::npos);
   EXPECT_EQ(run("frobnicate").code, 1);
   EXPECT_EQ(run("dry-run " + source("configs/pipelines/minimal.yaml") + " --frames zero").code, 1);
+  const Result workers = run("run " + source("configs/experiments/smoke_corridor.yaml") + " --workers forks");
+  EXPECT_EQ(workers.code, 1);
+  EXPECT_NE(workers.output.find("--workers must be 'threads' or 'processes', not 'forks'"), std::string::npos)
+      << workers.output;
 }
 
 TEST(Cli, PluginsListAndDescribe) {

@@ -12,9 +12,19 @@
 
 namespace saferpath::experiment {
 
+// How --jobs runs trials in parallel.
+//   kThreads:   worker threads of this process (default).
+//   kProcesses: forked worker processes, a trial (all its methods) at a time — for methods
+//               whose solvers allow one solve per process at a time (Ipopt with MUMPS, in the
+//               `ipopt` refiner and the `mpc` Ipopt back end, is serialised within a process).
+//               Start it from a process that has not yet run other threads (the CLI does not).
+// The records are the same either way (tested).
+enum class Workers { kThreads, kProcesses };
+
 struct RunOptions {
   std::string out_dir;              // results folder (created)
-  int jobs = 1;                     // worker threads, >= 1
+  int jobs = 1;                     // workers (threads or processes), >= 1
+  Workers workers = Workers::kThreads;
   bool resume = false;              // keep the trials already in out_dir, run the rest
   bool quiet = false;               // no progress output
   bool progress_bar = false;        // a live bar (on a terminal) instead of periodic lines
