@@ -3,6 +3,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/socket.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,15 +19,16 @@
 namespace saferpath::experiment {
 namespace {
 
-// Frames on the pipes. Caller -> worker: a task index (kQuit: exit). Worker -> caller: a kind
-// byte, a length and that many bytes.
+// One Unix stream socket pair per worker. Caller -> worker: a task index (kQuit: exit).
+// Worker -> caller: a kind byte, a length and that many bytes. Written with MSG_NOSIGNAL: a
+// peer that is gone gives EPIPE, never SIGPIPE (which would kill the writer).
 constexpr std::uint64_t kQuit = ~std::uint64_t{0};
 constexpr char kReply = 'R', kError = 'E';
 
 bool write_all(int fd, const void* data, std::size_t size) {
   const char* p = static_cast<const char*>(data);
   while (size > 0) {
-    const ssize_t n = ::write(fd, p, size);
+    const ssize_t n = ::send(fd, p, size, MSG_NOSIGNAL);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return false;
     p += n;
@@ -53,16 +55,16 @@ bool send_frame(int fd, char kind, const std::string& text) {
   return write_all(fd, &kind, 1) && write_all(fd, &size, sizeof size) && write_all(fd, text.data(), text.size());
 }
 
-[[noreturn]] void worker_main(int commands, int replies, const std::function<std::string(std::size_t)>& work) {
+[[noreturn]] void worker_main(int channel, const std::function<std::string(std::size_t)>& work) {
   std::uint64_t task = 0;
-  while (read_all(commands, &task, sizeof task) && task != kQuit) {
+  while (read_all(channel, &task, sizeof task) && task != kQuit) {
     bool sent = false;
     try {
-      sent = send_frame(replies, kReply, work(static_cast<std::size_t>(task)));
+      sent = send_frame(channel, kReply, work(static_cast<std::size_t>(task)));
     } catch (const std::exception& e) {
-      sent = send_frame(replies, kError, e.what());
+      sent = send_frame(channel, kError, e.what());
     } catch (...) {
-      sent = send_frame(replies, kError, "unknown exception");
+      sent = send_frame(channel, kError, "unknown exception");
     }
     if (!sent) break;
   }
@@ -71,8 +73,7 @@ bool send_frame(int fd, char kind, const std::string& text) {
 
 struct Worker {
   pid_t pid = -1;
-  int commands = -1;  // write end: task indices
-  int replies = -1;   // read end: frames
+  int channel = -1;  // the caller's end of the socket pair
   bool busy = false;
   std::size_t task = 0;
 };
@@ -96,36 +97,27 @@ class Pool {
   void start(int count, const std::function<std::string(std::size_t)>& work) {
     std::fflush(nullptr);  // nothing buffered is written twice
     for (int i = 0; i < count; ++i) {
-      int to_worker[2], from_worker[2];
-      if (::pipe(to_worker) != 0) throw std::runtime_error(std::string("worker processes: pipe: ") + std::strerror(errno));
-      if (::pipe(from_worker) != 0) {
-        ::close(to_worker[0]);
-        ::close(to_worker[1]);
-        throw std::runtime_error(std::string("worker processes: pipe: ") + std::strerror(errno));
-      }
+      int ends[2];
+      if (::socketpair(AF_UNIX, SOCK_STREAM, 0, ends) != 0)
+        throw std::runtime_error(std::string("worker processes: socketpair: ") + std::strerror(errno));
       const pid_t parent = ::getpid();
       const pid_t pid = ::fork();
       if (pid < 0) {
-        for (int fd : {to_worker[0], to_worker[1], from_worker[0], from_worker[1]}) ::close(fd);
+        ::close(ends[0]);
+        ::close(ends[1]);
         throw std::runtime_error(std::string("worker processes: fork: ") + std::strerror(errno));
       }
       if (pid == 0) {
         ::prctl(PR_SET_PDEATHSIG, SIGKILL);
         if (::getppid() != parent) ::_exit(1);  // the caller died before prctl took effect
-        for (Worker& w : workers_) {  // the other workers' pipe ends are not this worker's
-          close_fd(w.commands);
-          close_fd(w.replies);
-        }
-        ::close(to_worker[1]);
-        ::close(from_worker[0]);
-        worker_main(to_worker[0], from_worker[1], work);
+        for (Worker& w : workers_) close_fd(w.channel);  // the other workers' ends are not this one's
+        ::close(ends[0]);
+        worker_main(ends[1], work);
       }
-      ::close(to_worker[0]);
-      ::close(from_worker[1]);
+      ::close(ends[1]);
       Worker w;
       w.pid = pid;
-      w.commands = to_worker[1];
-      w.replies = from_worker[0];
+      w.channel = ends[0];
       workers_.push_back(w);
     }
   }
@@ -133,7 +125,7 @@ class Pool {
   // Sends `task` to worker `w`; throws if the worker is gone.
   void assign(Worker& w, std::size_t task) {
     const std::uint64_t index = task;
-    if (!write_all(w.commands, &index, sizeof index)) fail_worker(w);
+    if (!write_all(w.channel, &index, sizeof index)) fail_worker(w);
     w.busy = true;
     w.task = task;
   }
@@ -141,17 +133,15 @@ class Pool {
   // Asks an idle worker to exit and reaps it.
   void retire(Worker& w) {
     const std::uint64_t quit = kQuit;
-    write_all(w.commands, &quit, sizeof quit);
-    close_fd(w.commands);
-    close_fd(w.replies);
+    write_all(w.channel, &quit, sizeof quit);
+    close_fd(w.channel);
     reap(w, false);
   }
 
   [[noreturn]] void fail_worker(Worker& w) {
     const std::size_t task = w.task;
     const bool busy = w.busy;
-    close_fd(w.commands);
-    close_fd(w.replies);
+    close_fd(w.channel);
     const int status = reap(w, true);
     throw std::runtime_error("worker process " + std::to_string(w.pid) + " " + describe_exit(status) +
                              (busy ? " while running task " + std::to_string(task) : std::string()));
@@ -162,7 +152,7 @@ class Pool {
     if (w.pid <= 0) return 0;
     int status = 0;
     if (force) {
-      // A worker that reported an error or broke its pipe exits by itself; give it a moment.
+      // A worker that reported an error or lost its channel exits by itself; give it a moment.
       for (int i = 0; i < 50 && ::waitpid(w.pid, &status, WNOHANG) == 0; ++i) ::usleep(2000);
       if (::waitpid(w.pid, &status, WNOHANG) == 0) {
         ::kill(w.pid, SIGKILL);
@@ -179,8 +169,7 @@ class Pool {
 
   void stop() {
     for (Worker& w : workers_) {
-      close_fd(w.commands);
-      close_fd(w.replies);
+      close_fd(w.channel);
       if (w.pid > 0) {
         ::kill(w.pid, SIGKILL);
         int status = 0;
@@ -214,7 +203,7 @@ void run_in_worker_processes(int workers, std::size_t task_count, const std::fun
     polled.clear();
     for (Worker& w : pool.workers())
       if (w.busy) {
-        fds.push_back({w.replies, POLLIN, 0});
+        fds.push_back({w.channel, POLLIN, 0});
         polled.push_back(&w);
       }
     if (::poll(fds.data(), fds.size(), -1) < 0) {
@@ -227,10 +216,10 @@ void run_in_worker_processes(int workers, std::size_t task_count, const std::fun
       char kind = 0;
       std::uint64_t size = 0;
       std::string text;
-      bool ok = read_all(w.replies, &kind, 1) && read_all(w.replies, &size, sizeof size);
+      bool ok = read_all(w.channel, &kind, 1) && read_all(w.channel, &size, sizeof size);
       if (ok) {
         text.resize(size);
-        ok = read_all(w.replies, text.data(), text.size());
+        ok = read_all(w.channel, text.data(), text.size());
       }
       if (!ok) pool.fail_worker(w);
       if (kind == kError) throw std::runtime_error(text);
