@@ -23,7 +23,7 @@ commands:
   config reference                  print the configuration reference (docs/configuration.md)
   dry-run FILE [--frames N] [--frame-rate HZ] [--control-rate HZ] [--set k=v ...]
                                     run a pipeline over synthetic frames with a kinematic robot
-  run EXPERIMENT [--trials N] [--jobs J] [--workers threads|processes] [--out DIR] [--resume] [--quiet] [--set k=v ...]
+  run EXPERIMENT [--trials N] [--jobs J] [--workers processes|threads] [--out DIR] [--resume] [--quiet] [--set k=v ...]
                                     run an experiment in the simulator; print its table
   replay FILE --images DIR [--odom CSV] [--out DIR] [--video] [--frame-rate HZ] [--control-rate HZ] [--set k=v ...]
                                     run a pipeline over recorded frames; write overlay images (and a video)

@@ -17,7 +17,9 @@ int run(const Arguments& args) {
       experiment::load_experiment(args.positional[0], args.values("--set"), registry);
   experiment::RunOptions options;
   options.jobs = static_cast<int>(args.integer("--jobs", 1, 1, 256));
-  const std::string workers = args.value("--workers", "threads");
+  // Processes by default: Ipopt solves (MUMPS) run one per process at a time, and Ipopt's
+  // max_cpu_time counts the CPU time of the whole process (every thread's).
+  const std::string workers = args.value("--workers", "processes");
   if (workers != "threads" && workers != "processes")
     throw UsageError("--workers must be 'threads' or 'processes', not '" + workers + "'");
   options.workers = workers == "processes" ? experiment::Workers::kProcesses : experiment::Workers::kThreads;
