@@ -12,6 +12,7 @@ set(SAFERPATH_PLUGIN_FOLDERS
   guidance/nomad
   mapper/none
   mapper/tsm
+  mapper/score_memory
   refiner/passthrough
   refiner/mp_sves
   refiner/nlopt

@@ -71,6 +71,11 @@ saferpath_add_test(tsm_tests LABELS core
           ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm/tsm_score_field.cpp
   LINK opencv_imgproc)
 target_include_directories(tsm_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm)
+# The score memory around a per-frame mapper (its field compiled in directly).
+saferpath_add_test(score_memory_tests LABELS core SOURCES plugins/score_memory_test.cpp
+                   ${PROJECT_SOURCE_DIR}/plugins/mapper/score_memory/memory_score_field.cpp)
+target_include_directories(score_memory_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/mapper/score_memory)
+add_dependencies(score_memory_tests saferpath_mapper_score_memory saferpath_mapper_none)
 add_dependencies(tsm_tests saferpath_mapper_tsm saferpath_depth_sim_depth)
 
 # Supervisors: the emergency indicator.

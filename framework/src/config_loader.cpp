@@ -179,6 +179,10 @@ void ConfigLoader::apply_overrides(ConfigNode& root, const std::vector<std::stri
       walked += (walked.empty() ? "" : ".") + keys[i];
       ConfigNode* next = node->find(keys[i]);
       if (next == nullptr || next->is_null()) {
+        if (value.is_null()) {  // removing a key that is not there: nothing to do
+          node = nullptr;
+          break;
+        }
         next = &node->set(keys[i], ConfigNode::map(where), where);
       }
       if (!next->is_map()) {
@@ -194,7 +198,12 @@ void ConfigLoader::apply_overrides(ConfigNode& root, const std::vector<std::stri
       }
       node = next;
     }
-    node->set(keys.back(), std::move(value), where);
+    if (node == nullptr) continue;
+    if (value.is_null()) {
+      node->erase(keys.back());  // "k=null" (or "k=") removes the key: its default applies again
+    } else {
+      node->set(keys.back(), std::move(value), where);
+    }
   }
 }
 

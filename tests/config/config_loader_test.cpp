@@ -143,6 +143,20 @@ TEST(ConfigLoader, OverridesSetNestedValuesAsYaml) {
   EXPECT_THROW(ConfigLoader::apply_overrides(n, {"a..b=1"}), ConfigError);
 }
 
+TEST(ConfigLoader, ANullOverrideRemovesTheKey) {
+  ConfigNode n = ConfigLoader().load_string("methods:\n  baseline: {label: B}\n  saferpath: {label: S}\nseed: 3\nname: x\n",
+                                            "t.yaml");
+  ConfigLoader::apply_overrides(n, {"methods.baseline=null", "seed=~", "name=", "missing.key=null"});
+  EXPECT_EQ(n.find("methods")->find("baseline"), nullptr);
+  EXPECT_NE(n.find("methods")->find("saferpath"), nullptr);
+  EXPECT_EQ(n.find("seed"), nullptr);
+  EXPECT_EQ(n.find("name"), nullptr);
+  EXPECT_EQ(n.find("missing"), nullptr);  // nothing created to remove nothing
+  ConfigLoader::apply_overrides(n, {"name=\"\""});  // a quoted empty string is a value, not null
+  ASSERT_NE(n.find("name"), nullptr);
+  EXPECT_EQ(n.find("name")->text(), "");
+}
+
 TEST(ConfigLoader, DumpRoundTrips) {
   const ConfigNode n = ConfigLoader().load_string("a: 1\nb: \"1\"\nc: [x, y]\nd: {e: {f: true}}\n", "t.yaml");
   const ConfigNode again = ConfigLoader().load_string(to_yaml(n), "again.yaml");

@@ -92,6 +92,13 @@ TEST_F(Runner, AStandAloneTrialGivesTheRecordOfTheRunnersSharedWorld) {
   EXPECT_EQ(to_json_line(alone.record), saferpath);
 }
 
+TEST_F(Runner, ANullOverrideDropsAMethod) {
+  const ExperimentDocument doc = load({"methods.baseline=null"});
+  ASSERT_EQ(doc.spec.methods.size(), 1u);
+  EXPECT_EQ(doc.spec.methods[0].name, "saferpath");
+  EXPECT_THROW(load({"methods.baseline=null", "methods.saferpath=null"}), ConfigError);  // none left
+}
+
 TEST_F(Runner, ResumedRunMatchesAnUninterruptedOne) {
   const ExperimentDocument doc = load({"trials=3"});
   run(doc, "full", 2);

@@ -87,7 +87,9 @@ class ConfigLoader {
 
   // Applies "a.b.c=value" overrides in order. The value is parsed as YAML (so `--set
   // x=[1, 2]` gives a list). Missing intermediate maps are created; descending into a
-  // non-map is an error. Types and key names are checked later, by validation.
+  // non-map is an error. A null value (`k=null`, `k=~`, `k=`) removes the key, so its default
+  // applies again (or, for an experiment's `methods.NAME`, the method is dropped). Types and
+  // key names are checked later, by validation.
   static void apply_overrides(ConfigNode& root, const std::vector<std::string>& assignments);
 };
 

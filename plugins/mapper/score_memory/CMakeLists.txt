@@ -1,0 +1,1 @@
+saferpath_add_plugin(saferpath_mapper_score_memory SOURCES score_memory_mapper.cpp memory_score_field.cpp)
