@@ -191,7 +191,13 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
       cv::setNumThreads(1);  // one core per worker process
       std::string reply;
       for (std::size_t i : units[unit]) {
-        const TrialResult r = run_task(i);
+        TrialResult r;
+        try {
+          r = run_task(i);
+        } catch (const std::exception& e) {  // reaches the caller as text: say where it happened
+          throw std::runtime_error("trial " + std::to_string(tasks[i].trial) + ", method " +
+                                   spec.methods[tasks[i].method].name + ": " + e.what());
+        }
         reply += to_json_line(r.record) + "\n" + to_json_line(r.timings) + "\n";
       }
       return reply;
@@ -206,7 +212,7 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
         std::lock_guard<std::mutex> lock(mutex);
         finish(i, std::move(r));
       }
-    });
+    }, [&](std::size_t unit) { return "trial " + std::to_string(tasks[units[unit].front()].trial); });
   } else {
     const auto worker = [&] {
       while (true) {

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <exception>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace saferpath::experiment {
@@ -92,6 +93,7 @@ std::string describe_exit(int status) {
 
 class Pool {
  public:
+  explicit Pool(std::function<std::string(std::size_t)> name_task) : name_task_(std::move(name_task)) {}
   ~Pool() { stop(); }
 
   void start(int count, const std::function<std::string(std::size_t)>& work) {
@@ -141,10 +143,12 @@ class Pool {
   [[noreturn]] void fail_worker(Worker& w) {
     const std::size_t task = w.task;
     const bool busy = w.busy;
+    const pid_t pid = w.pid;
     close_fd(w.channel);
     const int status = reap(w, true);
-    throw std::runtime_error("worker process " + std::to_string(w.pid) + " " + describe_exit(status) +
-                             (busy ? " while running task " + std::to_string(task) : std::string()));
+    throw std::runtime_error("worker process " + std::to_string(pid) + " " + describe_exit(status) +
+                             (busy ? " while running " + (name_task_ ? name_task_(task) : "task " + std::to_string(task))
+                                   : std::string()));
   }
 
   // Kills (when `force`) and waits for the worker; its exit status.
@@ -182,16 +186,18 @@ class Pool {
   std::vector<Worker>& workers() { return workers_; }
 
  private:
+  std::function<std::string(std::size_t)> name_task_;
   std::vector<Worker> workers_;
 };
 
 }  // namespace
 
 void run_in_worker_processes(int workers, std::size_t task_count, const std::function<std::string(std::size_t)>& work,
-                             const std::function<void(std::size_t, const std::string&)>& on_reply) {
+                             const std::function<void(std::size_t, const std::string&)>& on_reply,
+                             const std::function<std::string(std::size_t)>& name_task) {
   if (task_count == 0) return;
   const int count = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(1, workers)), task_count));
-  Pool pool;
+  Pool pool(name_task);
   pool.start(count, work);
   std::size_t next = 0;
   for (Worker& w : pool.workers()) pool.assign(w, next++);

@@ -15,11 +15,13 @@ namespace saferpath::experiment {
 // thread. Call it from a process with no other threads running (fork copies only the caller).
 //
 // Errors: an exception thrown by `work` ends the run with a std::runtime_error carrying its
-// message; so does a worker that dies (a crash in a plugin), naming the task and the signal.
+// message; so does a worker that dies (a crash in a plugin), naming the task (`name_task(task)`,
+// or "task N" without it) and the signal.
 // On any error, or when `on_reply` throws, every worker is stopped and reaped before the
 // exception propagates. Workers end with _exit (no atexit handlers, no stdio flushing of the
 // caller's buffers), and receive SIGKILL if the calling process dies.
 void run_in_worker_processes(int workers, std::size_t task_count, const std::function<std::string(std::size_t)>& work,
-                             const std::function<void(std::size_t, const std::string&)>& on_reply);
+                             const std::function<void(std::size_t, const std::string&)>& on_reply,
+                             const std::function<std::string(std::size_t)>& name_task = {});
 
 }  // namespace saferpath::experiment

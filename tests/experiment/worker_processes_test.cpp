@@ -77,6 +77,7 @@ TEST(WorkerProcesses, AWorkerThatDiesIsReportedWithTheTaskAndSignal) {
     const std::string what = e.what();
     EXPECT_NE(what.find("signal " + std::to_string(SIGKILL)), std::string::npos) << what;
     EXPECT_NE(what.find("task 2"), std::string::npos) << what;
+    EXPECT_EQ(what.find("process -"), std::string::npos) << what;  // the pid as it was
   }
 }
 
