@@ -1,15 +1,13 @@
 # saferpath::experiment — experiment files, closed-loop trials in the simulator, results
 # folders and summaries (docs/experiments.md).
 find_package(nlohmann_json 3 REQUIRED)
-find_package(Git QUIET)
-set(SAFERPATH_GIT_REVISION "unknown")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                  OUTPUT_VARIABLE _rev OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _rc)
-  if(_rc EQUAL 0)
-    set(SAFERPATH_GIT_REVISION ${_rev})
-  endif()
-endif()
+# The git revision for manifest.json, refreshed at every build (not only at configure time).
+set(SAFERPATH_REVISION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/saferpath_git_revision.h)
+add_custom_target(saferpath_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${SAFERPATH_REVISION_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/WriteGitRevision.cmake
+  BYPRODUCTS ${SAFERPATH_REVISION_HEADER}
+  COMMENT "Git revision for manifest.json")
 
 add_library(saferpath_experiment SHARED experiment_spec.cpp trial.cpp records.cpp summary.cpp runner.cpp figures.cpp worker_processes.cpp)
 add_library(saferpath::experiment ALIAS saferpath_experiment)
@@ -17,5 +15,5 @@ set_target_properties(saferpath_experiment PROPERTIES
   OUTPUT_NAME saferpath_experiment VERSION ${PROJECT_VERSION} SOVERSION ${SAFERPATH_ABI_MAJOR} EXPORT_NAME experiment)
 target_link_libraries(saferpath_experiment PUBLIC saferpath::sim PRIVATE nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs opencv_videoio
                       $<BUILD_INTERFACE:saferpath_warnings>)
-# The revision at configure time (re-run cmake to refresh it).
-target_compile_definitions(saferpath_experiment PRIVATE SAFERPATH_GIT_REVISION="${SAFERPATH_GIT_REVISION}")
+add_dependencies(saferpath_experiment saferpath_git_revision)
+target_include_directories(saferpath_experiment PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -20,6 +20,7 @@
 #include "saferpath/experiment/figures.h"
 #include "saferpath/experiment/records.h"
 #include "saferpath/version.h"
+#include "saferpath_git_revision.h"
 #include "worker_processes.h"
 
 namespace saferpath::experiment {
