@@ -4,6 +4,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <utility>
 #include <vector>
 
 namespace saferpath::models {
@@ -16,6 +18,33 @@ class NodeDistanceModel {
   // Distances, in the model's temporal steps, from the current context to nodes first ... last
   // (inclusive), in node order: last - first + 1 values. May throw std::exception.
   virtual std::vector<double> distances(std::size_t first, std::size_t last) = 0;
+};
+
+// A NodeDistanceModel made of one network pass per node: `evaluate(i)` runs the network on the
+// current context and node i, `distance_of(output)` reads its temporal distance. It keeps the
+// outputs of the last window, so the chosen subgoal's output needs no second pass.
+template <class Output>
+class RecordingWindow final : public NodeDistanceModel {
+ public:
+  RecordingWindow(std::function<Output(std::size_t)> evaluate, std::function<double(const Output&)> distance_of)
+      : evaluate_(std::move(evaluate)), distance_of_(std::move(distance_of)) {}
+
+  std::vector<double> distances(std::size_t first, std::size_t last) override {
+    outputs_.clear();
+    std::vector<double> out;
+    for (std::size_t i = first; i <= last; ++i) {
+      outputs_.push_back(evaluate_(i));
+      out.push_back(distance_of_(outputs_.back()));
+    }
+    return out;
+  }
+  // The output for node first + offset of the last distances() call.
+  const Output& output(std::size_t offset) const { return outputs_.at(offset); }
+
+ private:
+  std::function<Output(std::size_t)> evaluate_;
+  std::function<double(const Output&)> distance_of_;
+  std::vector<Output> outputs_;
 };
 
 // Which upstream rule picks the subgoal from the window's distances.

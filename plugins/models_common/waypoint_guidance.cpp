@@ -7,30 +7,6 @@
 
 namespace saferpath::models {
 
-// The distances of the current context to a window of nodes, keeping each node's prediction.
-class WaypointGuidance::WindowModel final : public NodeDistanceModel {
- public:
-  WindowModel(WaypointNetwork& network, const std::vector<cv::Mat>& nodes, const cv::Mat& observation)
-      : network_(network), nodes_(nodes), observation_(observation) {}
-
-  std::vector<double> distances(std::size_t first, std::size_t last) override {
-    predictions_.clear();
-    std::vector<double> out;
-    for (std::size_t i = first; i <= last; ++i) {
-      predictions_.push_back(network_.predict(observation_, nodes_.at(i)));
-      out.push_back(predictions_.back().distance);
-    }
-    return out;
-  }
-  const WaypointNetwork::Prediction& prediction(std::size_t offset) const { return predictions_.at(offset); }
-
- private:
-  WaypointNetwork& network_;
-  const std::vector<cv::Mat>& nodes_;
-  const cv::Mat& observation_;
-  std::vector<WaypointNetwork::Prediction> predictions_;
-};
-
 ParameterSchema WaypointGuidance::schema(const ModelDefaults& defaults) {
   ParameterSchema s;
   s.add_path("model", "", "ONNX file of the network (tools/export_onnx.py; docs/models.md)").required();
@@ -80,9 +56,11 @@ Guidance WaypointGuidance::propose(const Observation& observation) {
     return g;
   }
   const cv::Mat stack = stack_planes({queue_.frames().begin(), queue_.frames().end()});
-  WindowModel window(*network_, node_planes_, stack);
+  RecordingWindow<WaypointNetwork::Prediction> window(
+      [&](std::size_t node) { return network_->predict(stack, node_planes_.at(node)); },
+      [](const WaypointNetwork::Prediction& p) { return p.distance; });
   const TopomapStep step = navigator_->step(window);
-  const WaypointNetwork::Prediction& chosen = window.prediction(step.subgoal - step.first);
+  const WaypointNetwork::Prediction& chosen = window.output(step.subgoal - step.first);
   g.trajectory = to_metric(decode_gnm_vint(chosen.action.data(), network_->waypoints(), heading_), metric_.scale,
                            metric_.dt);
   g.trajectory.capture_pose = observation.state.pose;

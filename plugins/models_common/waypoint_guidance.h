@@ -33,8 +33,6 @@ class WaypointGuidance : public GuidanceSource {
   void reset() override;
 
  private:
-  class WindowModel;
-
   std::unique_ptr<WaypointNetwork> network_;
   std::unique_ptr<TopologicalMap> topomap_;
   std::vector<cv::Mat> node_planes_;  // preprocessed topomap images

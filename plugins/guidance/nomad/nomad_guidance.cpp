@@ -21,30 +21,6 @@
 namespace saferpath {
 namespace {
 
-// Encodes the context against a window of nodes (goal mask 0), keeping each conditioning.
-class NomadWindow final : public models::NodeDistanceModel {
- public:
-  NomadWindow(nomad::NomadModel& model, const std::vector<cv::Mat>& nodes, const cv::Mat& observation)
-      : model_(model), nodes_(nodes), observation_(observation) {}
-
-  std::vector<double> distances(std::size_t first, std::size_t last) override {
-    conditions_.clear();
-    std::vector<double> out;
-    for (std::size_t i = first; i <= last; ++i) {
-      conditions_.push_back(model_.encode(observation_, nodes_.at(i)));
-      out.push_back(model_.distance(conditions_.back()));
-    }
-    return out;
-  }
-  const std::vector<float>& condition(std::size_t offset) const { return conditions_.at(offset); }
-
- private:
-  nomad::NomadModel& model_;
-  const std::vector<cv::Mat>& nodes_;
-  const cv::Mat& observation_;
-  std::vector<std::vector<float>> conditions_;
-};
-
 class NomadGuidance final : public GuidanceSource {
  public:
   static ParameterSchema schema() {
@@ -128,9 +104,12 @@ class NomadGuidance final : public GuidanceSource {
       condition = model_->encode(stack, cv::Mat());
       m << "exploring (goal masked)";
     } else {
-      NomadWindow window(*model_, node_planes_, stack);
+      // The context encoded against each node of the window (goal mask 0), each conditioning kept.
+      models::RecordingWindow<std::vector<float>> window(
+          [&](std::size_t node) { return model_->encode(stack, node_planes_.at(node)); },
+          [&](const std::vector<float>& c) { return model_->distance(c); });
       const models::TopomapStep step = navigator_->step(window);
-      condition = window.condition(step.subgoal - step.first);
+      condition = window.output(step.subgoal - step.first);
       g.goal_reached = step.goal_reached;
       m << "closest node " << step.closest << " of " << navigator_->goal_node() << ", subgoal " << step.subgoal
         << ", distance " << step.distances[step.nearest - step.first];
