@@ -27,7 +27,7 @@ set(_tsm ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm)
 saferpath_add_benchmark(bench_tsm
   SOURCES tsm_bench.cpp ${_tsm}/free_space_classifier.cpp ${_tsm}/free_space_refinement.cpp
           ${_tsm}/signed_score.cpp ${_tsm}/tsm_score_field.cpp
-  LINK opencv_imgproc INCLUDE ${_tsm}
+  LINK opencv_imgproc saferpath_tsm_score_lookup INCLUDE ${_tsm}
   DEPENDS saferpath_mapper_tsm saferpath_depth_sim_depth)
 
 # Refiners on TSM fields of rendered scenes: MP-SVES settings and the Ipopt comparison.

@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -58,6 +59,7 @@ void run(benchmark::State& state, const std::string& yaml, const std::string& ba
   robot.pose = {0.0, -0.05, 0.05};
   const RobotState start = robot;
   int steps = 0;
+  double iterations = 0.0;
   for (auto _ : state) {
     if (!warm) tracker->reset();
     const TrackerOutput out = tracker->track(s.reference, robot);
@@ -65,6 +67,9 @@ void run(benchmark::State& state, const std::string& yaml, const std::string& ba
       state.SkipWithError(("expected back end " + backend + ", got: " + out.status).c_str());
       break;
     }
+    // The status ends "..., <n> iterations)".
+    const std::size_t last = out.status.rfind(", ");
+    if (last != std::string::npos) iterations += std::atof(out.status.c_str() + last + 2);
     if (warm) {
       robot = step_unicycle(robot, out.command, s.robot, 0.1);
       if (++steps == 100) {  // stay on the circle's first ~4 m
@@ -75,6 +80,8 @@ void run(benchmark::State& state, const std::string& yaml, const std::string& ba
     }
     benchmark::DoNotOptimize(out.command);
   }
+  // Solver iterations per solve (SLSQP: cost evaluations).
+  state.counters["iterations_per_solve"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
 }
 
 void BM_MpcSlsqpCold(benchmark::State& st) { run(st, "{plugin: mpc}", "slsqp", false); }

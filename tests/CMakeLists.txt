@@ -69,7 +69,7 @@ saferpath_add_test(tsm_tests LABELS core
           ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm/free_space_refinement.cpp
           ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm/signed_score.cpp
           ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm/tsm_score_field.cpp
-  LINK opencv_imgproc)
+  LINK opencv_imgproc saferpath_tsm_score_lookup)
 target_include_directories(tsm_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm)
 # The score memory around a per-frame mapper (its field compiled in directly).
 saferpath_add_test(score_memory_tests LABELS core SOURCES plugins/score_memory_test.cpp

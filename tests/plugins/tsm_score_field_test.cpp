@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -17,6 +18,7 @@
 #include "free_space_classifier.h"
 #include "free_space_refinement.h"
 #include "saferpath/camera_model.h"
+#include "score_lookup.h"
 #include "signed_score.h"
 
 namespace saferpath::tsm {
@@ -219,7 +221,7 @@ TEST(TsmScoreField, ExactGradientMatchesFiniteDifferences) {
   EXPECT_EQ(checked, 300);
 }
 
-// The batch look-up (vectorised with AVX2 where the CPU has it) gives bit for bit the scores
+// The batch look-up (vectorised where the CPU can) gives bit for bit the scores
 // of the portable path, which a one-point call takes.
 TEST(TsmScoreField, BatchLookUpEqualsOnePointLookUps) {
   const CameraModel cam = distorted_camera();
@@ -243,6 +245,46 @@ TEST(TsmScoreField, BatchLookUpEqualsOnePointLookUps) {
     }
   }
 }
+
+#if defined(__x86_64__) || defined(__i386__)
+// Each vectorised look-up this CPU has gives bit for bit the portable scores, for every point
+// it scores (near floor, below and beside the image, behind the camera, non-finite), with
+// either view policy, on an image with a padded row stride.
+TEST(TsmScoreField, EveryInstructionSetGivesThePortableScoresBitForBit) {
+  const CameraModel cam = distorted_camera();
+  cv::Mat padded(96, 100, CV_32FC1, cv::Scalar(7.0f));
+  smooth_image(96, 96).copyTo(padded(cv::Rect(0, 0, 96, 96)));
+  const cv::Mat img = padded(cv::Rect(0, 0, 96, 96));
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> fwd(-1.0, 8.0), lat(-4.0, 4.0);
+  std::vector<Point2> points(1021);
+  for (Point2& p : points) p = {fwd(rng), lat(rng)};
+  points[1] = {std::nan(""), 0.5};
+  points[6] = {1.0, -INFINITY};
+  points[9] = {INFINITY, 0.0};
+  points[13] = {0.1, 0.0};
+  points[17] = {-0.1, 0.2};
+  using Kernel = std::size_t (*)(const ScoreLookUp&, const double*, std::size_t, double*);
+  std::vector<std::pair<const char*, Kernel>> kernels;
+  if (avx2_available()) kernels.push_back({"avx2", &score_avx2});
+  if (avx512_available()) kernels.push_back({"avx512", &score_avx512});
+  if (kernels.empty()) GTEST_SKIP() << "no vector instruction set on this CPU";
+  for (const ViewPolicy& policy : {ViewPolicy{}, ViewPolicy{0.3, false, 0.0}, ViewPolicy{1.0, true, 0.2}}) {
+    const TsmScoreField field(img, cam, policy, "test");
+    std::vector<double> portable(points.size());
+    score_portable(field.look_up(), &points[0].x, points.size(), portable.data());
+    for (const auto& [name, kernel] : kernels) {
+      std::vector<double> vector(points.size(), -99.0);
+      const std::size_t done = kernel(field.look_up(), &points[0].x, points.size(), vector.data());
+      ASSERT_GT(done, points.size() - 8) << name;
+      for (std::size_t i = 0; i < done; ++i)
+        ASSERT_EQ(std::memcmp(&portable[i], &vector[i], sizeof(double)), 0)
+            << name << " point " << i << ": " << portable[i] << " vs " << vector[i];
+      for (std::size_t i = done; i < points.size(); ++i) EXPECT_EQ(vector[i], -99.0) << name;  // not written
+    }
+  }
+}
+#endif
 
 TEST(TsmScoreField, NearFloorReadsTheSameLateralOffsetAtTheNearestVisibleDistance) {
   // Bottom row: -0.7 left of column 53, +0.5 from it. The nearest floor seen is at

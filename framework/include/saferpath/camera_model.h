@@ -130,41 +130,13 @@ class GroundProjector {
     return r2 <= fov_r2_ ? Result::kInFieldOfView : Result::kOutsideFieldOfView;
   }
 
-  // The constants of the map, for hand-vectorised callers (TsmScoreField's AVX2 look-up), which
-  // must evaluate the same expressions in the same order as project_batch() to get its values.
+  // The constants of the map, for vectorised callers (the TSM's batch look-up), which must
+  // evaluate the same expressions in the same order as project() to get its values.
   struct Coefficients {
     const double* a;  // 9 values, rows X, Y, Z as a[3i] x + a[3i+1] y + a[3i+2]
     double k1, k2, p1, p2, k3, fx, fy, cx, cy, fov_r2;
   };
   Coefficients coefficients() const { return {a_, k1_, k2_, p1_, p2_, k3_, fx_, fy_, cx_, cy_, fov_r2_}; }
-
-  // project() for `count` points at once, without branches (so the compiler can vectorise):
-  // u[i], v[i] and result[i] (as the Result enum's underlying value; u/v are 0 for kBehind).
-  void project_batch(const Point2* __restrict ground, std::size_t count, double* __restrict u,
-                     double* __restrict v, unsigned char* __restrict result) const {
-    // Locals, so that stores through u/v/result cannot alias the coefficients.
-    const double a0 = a_[0], a1 = a_[1], a2 = a_[2], a3 = a_[3], a4 = a_[4], a5 = a_[5], a6 = a_[6], a7 = a_[7],
-                 a8 = a_[8];
-    const double k1 = k1_, k2 = k2_, k3 = k3_, p1 = p1_, p2 = p2_, fx = fx_, fy = fy_, cx = cx_, cy = cy_;
-    const double fov = fov_r2_;
-    for (std::size_t i = 0; i < count; ++i) {
-      const double x = ground[i].x, y = ground[i].y;
-      const double X = a0 * x + a1 * y + a2;
-      const double Y = a3 * x + a4 * y + a5;
-      const double Z = a6 * x + a7 * y + a8;
-      // Arithmetic instead of branches: front is 1.0 or 0.0.
-      const double front = static_cast<double>(Z > 1e-6);
-      const double inv = 1.0 / (front * Z + (1.0 - front));
-      const double xn = X * inv, yn = Y * inv;
-      const double r2 = xn * xn + yn * yn;
-      const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
-      const double xd = xn * radial + 2.0 * p1 * xn * yn + p2 * (r2 + 2.0 * xn * xn);
-      const double yd = yn * radial + p1 * (r2 + 2.0 * yn * yn) + 2.0 * p2 * xn * yn;
-      u[i] = front * (fx * xd + cx);
-      v[i] = front * (fy * yd + cy);
-      result[i] = static_cast<unsigned char>(static_cast<int>(front) * (1 + static_cast<int>(r2 <= fov)));
-    }
-  }
 
  private:
   double a_[9];  // rows: X, Y, Z as a x + b y + c

@@ -7,6 +7,7 @@
 
 #include "saferpath/camera_model.h"
 #include "saferpath/score_field.h"
+#include "score_lookup.h"
 
 namespace saferpath::tsm {
 
@@ -43,6 +44,8 @@ class TsmScoreField final : public ScoreField {
   // True when the point is visible (CameraModel::is_visible) in the score image.
   bool is_observed(Point2 point) const override;
   cv::Mat image() const override { return score_; }
+  // What the batch look-up of score() reads (for tests and benchmarks of score_lookup.h).
+  const ScoreLookUp& look_up() const { return look_up_; }
   std::string describe() const override { return description_; }
 
   using ScoreField::score;
@@ -63,7 +66,6 @@ class TsmScoreField final : public ScoreField {
 
   cv::Mat score_;
   CameraModel camera_;
-  GroundProjector projector_;
   double near_floor_x_ = 0.0;  // metres ahead: the nearest floor the bottom row sees (0 = none)
   bool near_reads_ = false;    // the near-floor rule applies
   ViewPolicy policy_;
@@ -71,6 +73,7 @@ class TsmScoreField final : public ScoreField {
   const float* data_ = nullptr;
   int width_ = 0, height_ = 0;
   std::size_t stride_ = 0;  // floats per row
+  ScoreLookUp look_up_;     // what the batch look-up reads
 };
 
 }  // namespace saferpath::tsm

@@ -18,8 +18,6 @@ ScalingObjective::ScalingObjective(const Trajectory& guidance, const ScoreField&
   direction_.resize(n);
   segment_.resize(n > 1 ? n - 1 : 0);
   point_count_ = tube_point_count(n, settings.tube);
-  points_.reserve(point_count_);
-  scores_.resize(point_count_);
 }
 
 void ScalingObjective::scale_into(double w_x, double w_y, std::vector<Pose2>& poses) const {
@@ -30,6 +28,35 @@ void ScalingObjective::scale_into(double w_x, double w_y, std::vector<Pose2>& po
 }
 
 ScalingEvaluation ScalingObjective::evaluate(double w_x, double w_y) {
+  const double w[2] = {w_x, w_y};
+  ScalingEvaluation e;
+  evaluate(w, 1, &e);
+  return e;
+}
+
+void ScalingObjective::evaluate(const double* w, std::size_t count, ScalingEvaluation* out) {
+  // Every sample's tube points into one buffer, one batch look-up, then each sample's sums.
+  // Groups of kGroup samples interleave their points (point i of sample k of a group at
+  // i * kGroup + k), so that their sums can be taken side by side; the rest follow one by one.
+  points_.resize(point_count_ * count);
+  scores_.resize(point_count_ * count);
+  terms_.resize(count);
+  const std::size_t grouped = count - count % kGroup;
+  for (std::size_t i = 0; i < count; ++i) {
+    const bool in_group = i < grouped;
+    Point2* first = points_.data() + (in_group ? (i - i % kGroup) * point_count_ + i % kGroup : i * point_count_);
+    terms_[i] = tube_points(w[2 * i], w[2 * i + 1], first, in_group ? kGroup : 1);
+  }
+  field_.score(points_.data(), points_.size(), scores_.data());
+  lookups_ += static_cast<std::int64_t>(points_.size());
+  for (std::size_t i = 0; i < grouped; i += kGroup)
+    finish<kGroup>(w + 2 * i, terms_.data() + i, scores_.data() + i * point_count_, out + i);
+  for (std::size_t i = grouped; i < count; ++i)
+    finish<1>(w + 2 * i, terms_.data() + i, scores_.data() + i * point_count_, out + i);
+}
+
+ScalingObjective::GeometryTerms ScalingObjective::tube_points(double w_x, double w_y, Point2* out,
+                                                              std::size_t stride) {
   const ScalingObjectiveSettings& s = settings_;
   const std::size_t n = guidance_.size();
   for (std::size_t k = 0; k < n; ++k) positions_[k] = {w_x * guidance_.poses[k].x, w_y * guidance_.poses[k].y};
@@ -53,28 +80,28 @@ ScalingEvaluation ScalingObjective::evaluate(double w_x, double w_y) {
   for (std::size_t k = 0; k < n; ++k)
     direction_[k] = segment_.empty() ? heading : segment_[std::min(k, segment_.size() - 1)];
 
-  double tracking = 0.0, smooth = 0.0;
+  GeometryTerms terms;
   for (std::size_t k = 0; k < n; ++k) {
     const Pose2& r = guidance_.poses[k];
     const double dx = positions_[k].x - r.x, dy = positions_[k].y - r.y;
     const Point2 h = direction_[k], q = reference_heading_[k];
     const double dth = std::atan2(q.x * h.y - q.y * h.x, q.x * h.x + q.y * h.y);  // wrapped by construction
-    tracking += s.q_x * dx * dx + s.q_y * dy * dy + s.q_theta * dth * dth;
+    terms.tracking += s.q_x * dx * dx + s.q_y * dy * dy + s.q_theta * dth * dth;
     if (k + 1 < n) {
       const Point2 d = positions_[k + 1] - positions_[k];
-      smooth += d.x * d.x + d.y * d.y;
+      terms.smooth += d.x * d.x + d.y * d.y;
     }
   }
 
   // Tube stations exactly as append_tube_points(): poses from first_pose on, and the
   // interpolated stations inside every segment that ends at or after first_pose.
-  // Written in place (a no-op resize after the first call).
-  points_.resize(point_count_);
   const int interp = std::max(0, s.tube.interpolation);
-  Point2* out = points_.data();
   const auto station = [&](Point2 c, Point2 dir) {
     const Point2 normal{-dir.y, dir.x};
-    for (double alpha : lateral_) *out++ = c + alpha * normal;
+    for (double alpha : lateral_) {
+      *out = c + alpha * normal;
+      out += stride;
+    }
   };
   for (std::size_t k = 0; k < n; ++k) {
     if (k >= s.tube.first_pose) station(positions_[k], direction_[k]);
@@ -85,29 +112,44 @@ ScalingEvaluation ScalingObjective::evaluate(double w_x, double w_y) {
       station({a.x + t * d.x, a.y + t * d.y}, segment_[k]);
     }
   }
-  field_.score(points_.data(), points_.size(), scores_.data());
-  lookups_ += static_cast<std::int64_t>(points_.size());
+  return terms;
+}
 
-  // Without data-dependent branches (the sums are taken in the same order; adding 0 to the
-  // non-negative penalty leaves it unchanged).
+template <std::size_t kSamples>
+void ScalingObjective::finish(const double* w, const GeometryTerms* terms, const double* scores,
+                              ScalingEvaluation* out) const {
+  const ScalingObjectiveSettings& s = settings_;
+  // Each sample's sums in point order, kSamples samples side by side: the same additions in
+  // the same order as one sample at a time. Every term is computed, then selected, so that the
+  // compiler can use vector lanes: the excess v - limit is > 0 exactly when v > limit, and
+  // adding 0 to the non-negative penalty leaves it unchanged.
   const double limit = s.threshold - s.search_margin;
-  double safety = 0.0, penalty = 0.0, max_score = -1.0;
-  bool feasible = !points_.empty();
-  for (double v : scores_) {
-    v = std::isnan(v) ? 1.0 : v;
-    safety += v;
-    max_score = std::max(max_score, v);
-    const bool over = v > limit;
-    feasible &= !over;
-    penalty += over ? v - limit : 0.0;
+  double safety[kSamples], penalty[kSamples], max_score[kSamples], overs[kSamples];
+  for (std::size_t k = 0; k < kSamples; ++k) {
+    safety[k] = 0.0;
+    penalty[k] = 0.0;
+    max_score[k] = -1.0;
+    overs[k] = 0.0;  // tube points over the limit
   }
-  const double reg = (w_x - 1.0) * (w_x - 1.0) + (w_y - 1.0) * (w_y - 1.0);
-  ScalingEvaluation e;
-  e.cost = tracking + s.safety_weight * safety + s.regularization_weight * reg + s.smoothness_weight * smooth +
-           s.penalty_weight * penalty;
-  e.feasible = feasible;
-  e.max_score = max_score;
-  return e;
+  for (std::size_t i = 0; i < point_count_; ++i) {
+    const double* row = scores + i * kSamples;
+    for (std::size_t k = 0; k < kSamples; ++k) {
+      const double v = row[k] == row[k] ? row[k] : 1.0;  // NaN scores 1
+      const double excess = v - limit;
+      safety[k] += v;
+      max_score[k] = max_score[k] < v ? v : max_score[k];  // std::max(max_score, v)
+      overs[k] += excess > 0.0 ? 1.0 : 0.0;
+      penalty[k] += excess > 0.0 ? excess : 0.0;
+    }
+  }
+  for (std::size_t k = 0; k < kSamples; ++k) {
+    const double w_x = w[2 * k], w_y = w[2 * k + 1];
+    const double reg = (w_x - 1.0) * (w_x - 1.0) + (w_y - 1.0) * (w_y - 1.0);
+    out[k].cost = terms[k].tracking + s.safety_weight * safety[k] + s.regularization_weight * reg +
+                  s.smoothness_weight * terms[k].smooth + s.penalty_weight * penalty[k];
+    out[k].feasible = point_count_ > 0 && overs[k] == 0.0;
+    out[k].max_score = max_score[k];
+  }
 }
 
 Trajectory ScalingObjective::trajectory(double w_x, double w_y) const {

@@ -48,20 +48,37 @@ class ScalingObjective {
 
   ScalingEvaluation evaluate(double w_x, double w_y);
 
+  // evaluate() for `count` decision values w = (w_x, w_y) at once (w holds 2 count values,
+  // out count results): the same results, with one batch look-up of all their tube points.
+  void evaluate(const double* w, std::size_t count, ScalingEvaluation* out);
+
   // The scaled trajectory X_opt for W (headings from geometry), same frame and dt as the guidance.
   Trajectory trajectory(double w_x, double w_y) const;
 
   // Score look-ups made so far.
   std::int64_t lookups() const { return lookups_; }
 
-  // The tube points of the last evaluate() call: the same points, in the same order, as
-  // append_tube_points() gives for trajectory(w_x, w_y) (computed without trigonometry).
+  // The tube points of the last one-sample evaluate() call: the same points, in the same order,
+  // as append_tube_points() gives for trajectory(w_x, w_y) (computed without trigonometry).
   const std::vector<Point2>& last_tube_points() const { return points_; }
 
   const ScalingObjectiveSettings& settings() const { return settings_; }
 
  private:
+  // The tracking and smoothness sums of one sample.
+  struct GeometryTerms {
+    double tracking = 0.0, smooth = 0.0;
+  };
   void scale_into(double w_x, double w_y, std::vector<Pose2>& poses) const;
+  // Writes the tube points of W = diag(w_x, w_y) to out[0], out[stride], ... (point_count_
+  // of them) and returns the sample's tracking and smoothness sums.
+  GeometryTerms tube_points(double w_x, double w_y, Point2* out, std::size_t stride);
+  // J and feasibility of kSamples consecutive samples (w: their (w_x, w_y) pairs) from their
+  // sums and the scores of their tube points, interleaved: point i of sample k at
+  // scores[i * kSamples + k].
+  template <std::size_t kSamples>
+  void finish(const double* w, const GeometryTerms* terms, const double* scores, ScalingEvaluation* out) const;
+  static constexpr std::size_t kGroup = 4;  // samples finished side by side
 
   const Trajectory& guidance_;
   const ScoreField& field_;
@@ -72,8 +89,9 @@ class ScalingObjective {
   std::vector<Point2> direction_;          // unit heading of each pose of X_opt
   std::vector<Point2> segment_;            // unit direction of each segment (inherited when degenerate)
   std::size_t point_count_ = 0;  // tube_point_count() of the guidance
-  std::vector<Point2> points_;
+  std::vector<Point2> points_;      // tube points of the samples of the last call (see evaluate)
   std::vector<double> scores_;
+  std::vector<GeometryTerms> terms_;
   std::int64_t lookups_ = 0;
 };
 

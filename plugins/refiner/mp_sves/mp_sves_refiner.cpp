@@ -1,6 +1,7 @@
 // `mp_sves` refiner: the paper's MP-SVES (Algorithm 1) over the anisotropic scaling
 // W = diag(w_x, w_y) of the guidance in the robot frame at capture. See docs/algorithms.md.
 #include <cmath>
+#include <vector>
 
 #include "objective_parameters.h"
 #include "saferpath/plugin.h"
@@ -64,10 +65,13 @@ class MpSvesRefiner final : public Refiner {
   Refinement refine(const RefinementRequest& request) override {
     ScalingObjective objective(request.guidance, request.field, objective_);
     const Eigen::Vector2d start = warm_start_ && previous_ ? *previous_ : Eigen::Vector2d(1.0, 1.0);
-    const SvesResult r = optimizer_.minimize(
-        [&](const Eigen::Vector2d& w) {
-          const ScalingEvaluation e = objective.evaluate(w.x(), w.y());
-          return SvesEvaluation{e.cost, e.feasible};
+    static_assert(sizeof(Eigen::Vector2d) == 2 * sizeof(double), "decision values are read as (w_x, w_y) pairs");
+    std::vector<ScalingEvaluation> evaluations;
+    const SvesResult r = optimizer_.minimize_batch(
+        [&](const Eigen::Vector2d* w, std::size_t count, SvesEvaluation* out) {
+          evaluations.resize(count);
+          objective.evaluate(w->data(), count, evaluations.data());
+          for (std::size_t i = 0; i < count; ++i) out[i] = {evaluations[i].cost, evaluations[i].feasible};
         },
         start);
 

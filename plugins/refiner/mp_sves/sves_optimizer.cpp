@@ -91,6 +91,14 @@ void SvesOptimizer::update(SvesParticle& particle, const std::vector<Eigen::Vect
 }
 
 SvesResult SvesOptimizer::minimize(const Objective& objective, const Eigen::Vector2d& start) {
+  return minimize_batch(
+      [&](const Eigen::Vector2d* w, std::size_t count, SvesEvaluation* out) {
+        for (std::size_t i = 0; i < count; ++i) out[i] = objective(w[i]);
+      },
+      start);
+}
+
+SvesResult SvesOptimizer::minimize_batch(const BatchObjective& objective, const Eigen::Vector2d& start) {
   const SvesSettings& s = settings_;
   const std::size_t P = static_cast<std::size_t>(std::max(1, s.particles));
   const std::size_t m = static_cast<std::size_t>(std::max(2, s.samples));
@@ -124,12 +132,13 @@ SvesResult SvesOptimizer::minimize(const Objective& objective, const Eigen::Vect
     if (static_cast<int>(kept.size()) > s.keep_feasible) kept.pop_back();
   };
 
+  std::vector<Eigen::Vector2d> batch(P * m);
+  std::vector<SvesEvaluation> evaluations(P * m);
   if (s.evaluate_means) {
-    for (const SvesParticle& particle : result.particles) {
-      const SvesEvaluation e = objective(particle.mean);
-      ++result.evaluations;
-      consider(particle.mean, e, s.best_over_all_iterations || s.iterations == 0);
-    }
+    for (std::size_t p = 0; p < P; ++p) batch[p] = result.particles[p].mean;
+    objective(batch.data(), P, evaluations.data());
+    result.evaluations += static_cast<std::int64_t>(P);
+    for (std::size_t p = 0; p < P; ++p) consider(batch[p], evaluations[p], s.best_over_all_iterations || s.iterations == 0);
   }
 
   std::vector<std::vector<Eigen::Vector2d>> samples(P, std::vector<Eigen::Vector2d>(m));
@@ -137,14 +146,22 @@ SvesResult SvesOptimizer::minimize(const Objective& objective, const Eigen::Vect
   for (int n = 0; n < s.iterations; ++n) {
     const bool last = n + 1 == s.iterations;
     const bool eligible = s.best_over_all_iterations || last;
+    // Every particle's samples (the generator draws them in the same order as one at a time),
+    // one batch evaluation, then the candidates in sample order.
     for (std::size_t p = 0; p < P; ++p) {
       const Eigen::LLT<Eigen::Matrix2d> llt(result.particles[p].covariance);
       const Eigen::Matrix2d L = llt.matrixL();
       for (std::size_t i = 0; i < m; ++i) {
         const Eigen::Vector2d eps(normal_(rng_), normal_(rng_));
         samples[p][i] = (result.particles[p].mean + L * eps).cwiseMax(s.lower).cwiseMin(s.upper);
-        const SvesEvaluation e = objective(samples[p][i]);
-        ++result.evaluations;
+        batch[p * m + i] = samples[p][i];
+      }
+    }
+    objective(batch.data(), P * m, evaluations.data());
+    result.evaluations += static_cast<std::int64_t>(P * m);
+    for (std::size_t p = 0; p < P; ++p) {
+      for (std::size_t i = 0; i < m; ++i) {
+        const SvesEvaluation& e = evaluations[p * m + i];
         costs[p][i] = e.cost;
         consider(samples[p][i], e, eligible);
       }

@@ -75,10 +75,16 @@ struct SvesResult {
 class SvesOptimizer {
  public:
   using Objective = std::function<SvesEvaluation(const Eigen::Vector2d&)>;
+  // Evaluates w[0, count) into out[0, count) (as many Objective calls would, in one go).
+  using BatchObjective = std::function<void(const Eigen::Vector2d* w, std::size_t count, SvesEvaluation* out)>;
 
   SvesOptimizer(const SvesSettings& settings, std::uint64_t seed);
 
   // Minimises `objective`, starting every particle around `start` (the warm start or (1, 1)).
+  // All samples of an iteration (every particle's) go to one `objective` call; the result is
+  // the one minimize() gives with the same values one at a time.
+  SvesResult minimize_batch(const BatchObjective& objective, const Eigen::Vector2d& start);
+  // minimize_batch() with `objective` called once per value.
   SvesResult minimize(const Objective& objective, const Eigen::Vector2d& start);
 
   // Re-seeds the generator (episode start).

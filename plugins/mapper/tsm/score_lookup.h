@@ -1,0 +1,42 @@
+#pragma once
+// The batch score look-up of a TSM field — ground point -> pixel -> bilinear score — as plain
+// data and one function per instruction set. TsmScoreField::score() picks the widest the CPU
+// has; every version gives bit for bit the scores of the portable one (the same IEEE
+// operations in the same order, no FMA), so results do not depend on the machine.
+
+#include <cstddef>
+
+namespace saferpath::tsm {
+
+// Everything a look-up reads. Plain data (no functions), so that the per-ISA translation units
+// need no other header.
+struct ScoreLookUp {
+  const float* data = nullptr;  // the score image, CV_32FC1
+  std::size_t stride = 0;       // floats per row
+  int width = 0, height = 0;
+  // View policy.
+  bool below_reads = true;      // points below the image read the clamped bottom row
+  double out_value = 1.0;       // score of points without image data
+  // Near-floor rule (TsmScoreField::near_floor_query): x in [behind, near_x) reads x = near_x.
+  bool near_reads = false;
+  double near_x = 0.0, behind = 0.0;
+  // GroundProjector::Coefficients, copied.
+  double a[9] = {};
+  double k1 = 0, k2 = 0, k3 = 0, p1 = 0, p2 = 0, fx = 0, fy = 0, cx = 0, cy = 0, fov_r2 = 0;
+};
+
+// Scores of `count` ground points given as interleaved (x, y) doubles. The portable version
+// does all of them.
+void score_portable(const ScoreLookUp& look_up, const double* xy, std::size_t count, double* scores);
+
+// Vectorised versions: they score the first count - count % lanes points and return how many
+// they did (0 when the image is narrower than 2 columns). Call only when the CPU has the
+// instruction set (avx2_available(), avx512_available()); defined on x86-64 only.
+std::size_t score_avx2(const ScoreLookUp& look_up, const double* xy, std::size_t count, double* scores);
+std::size_t score_avx512(const ScoreLookUp& look_up, const double* xy, std::size_t count, double* scores);
+
+// True when the CPU (and the operating system) supports the instruction set.
+bool avx2_available();
+bool avx512_available();
+
+}  // namespace saferpath::tsm

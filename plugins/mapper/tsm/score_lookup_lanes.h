@@ -1,0 +1,115 @@
+#pragma once
+// The one definition of the batch look-up (score_lookup.h), written over a few operations on
+// "lanes" of doubles that each instruction set supplies (a traits class V):
+//
+//   V::kLanes; V::D (doubles), V::M (lane mask), V::I (int32s), V::F (floats);
+//   set, load, store, load_points, add, sub, mul, div, abs, lt, le, ge, gt, both, either,
+//   mask(bool), select(mask, yes, no), truncate, to_double, set_int, add_int, mul_int,
+//   min_int, gather_pairs(base, index, step, left, right), sub_float, widen.
+//
+// The portable version instantiates it with one lane (score_lookup.cpp), the vectorised ones
+// with AVX2 and AVX-512 (score_lookup_avx2.cpp, score_lookup_avx512.cpp): the same IEEE
+// operations in the same order in every lane, hence bit-identical scores. The vector
+// translation units are compiled with -m flags and -ffp-contract=off; so that no code built for
+// a wider instruction set can be linked into the portable paths, this header uses nothing but
+// the traits and plain arithmetic, and everything in it has internal linkage.
+
+#include <cstddef>
+
+#include "score_lookup.h"
+
+namespace saferpath::tsm {
+namespace {  // NOLINT(google-build-namespaces): one private copy per instruction set, on purpose
+
+// Scores points [0, count - count % V::kLanes) and returns how many that is.
+template <class V>
+std::size_t score_lanes(const ScoreLookUp& in, const double* xy, std::size_t count, double* scores) {
+  using D = typename V::D;
+  using M = typename V::M;
+  using I = typename V::I;
+  using F = typename V::F;
+  constexpr std::size_t L = V::kLanes;
+
+  const D a0 = V::set(in.a[0]), a1 = V::set(in.a[1]), a2 = V::set(in.a[2]);
+  const D a3 = V::set(in.a[3]), a4 = V::set(in.a[4]), a5 = V::set(in.a[5]);
+  const D a6 = V::set(in.a[6]), a7 = V::set(in.a[7]), a8 = V::set(in.a[8]);
+  const D k1 = V::set(in.k1), k2 = V::set(in.k2), k3 = V::set(in.k3), p1 = V::set(in.p1), p2 = V::set(in.p2);
+  const D fx = V::set(in.fx), fy = V::set(in.fy), cx = V::set(in.cx), cy = V::set(in.cy), fov = V::set(in.fov_r2);
+  const D one = V::set(1.0), two = V::set(2.0), zero = V::set(0.0);
+  const D min_depth = V::set(1e-6), infinity = V::set(__builtin_huge_val());
+  const D w = V::set(in.width), h = V::set(in.height);
+  const D lo_edge = V::set(-0.5), u_edge = V::sub(w, V::set(0.5)), v_edge = V::sub(h, V::set(0.5));
+  const D u_max = V::sub(w, one), v_max = V::sub(h, one);
+  const I u_last = V::set_int(in.width > 2 ? in.width - 2 : 0), v_last = V::set_int(in.height > 2 ? in.height - 2 : 0);
+  const int u_step = in.width > 1 ? 1 : 0;  // the right neighbour of the last column is itself
+  const I stride = V::set_int(static_cast<int>(in.stride));
+  const I v_step = V::set_int(in.height > 1 ? static_cast<int>(in.stride) : 0);
+  const M below_reads = V::mask(in.below_reads), near_reads = V::mask(in.near_reads);
+  const D near_x = V::set(in.near_x), behind = V::set(in.behind), out_value = V::set(in.out_value);
+
+  // Two passes over blocks of points, projection then interpolation: each pass's chain of
+  // dependent instructions is short enough for the CPU to overlap many iterations.
+  constexpr std::size_t kBlock = 64;
+  alignas(64) double u[kBlock], v[kBlock];
+  M finite[kBlock / L], readable[kBlock / L];
+  const std::size_t done = count - count % L;
+  for (std::size_t i = 0; i < done; i += kBlock) {
+    const std::size_t n = done - i < kBlock ? done - i : kBlock;
+    for (std::size_t j = 0; j < n; j += L) {
+      D x, y;
+      V::load_points(xy + 2 * (i + j), x, y);
+      // The near-floor rule (NaN compares false, so NaN stays NaN).
+      x = V::select(V::both(near_reads, V::both(V::ge(x, behind), V::lt(x, near_x))), near_x, x);
+
+      // GroundProjector::project(): pitched pinhole, then radial and tangential distortion.
+      const D X = V::add(V::add(V::mul(a0, x), V::mul(a1, y)), a2);
+      const D Y = V::add(V::add(V::mul(a3, x), V::mul(a4, y)), a5);
+      const D Z = V::add(V::add(V::mul(a6, x), V::mul(a7, y)), a8);
+      const M front = V::gt(Z, min_depth);
+      const D inv = V::div(one, V::select(front, Z, one));
+      const D xn = V::mul(X, inv), yn = V::mul(Y, inv);
+      const D r2 = V::add(V::mul(xn, xn), V::mul(yn, yn));
+      const D radial = V::add(one, V::mul(r2, V::add(k1, V::mul(r2, V::add(k2, V::mul(r2, k3))))));
+      const D xnyn2p1 = V::mul(V::mul(V::mul(two, p1), xn), yn);
+      const D xnyn2p2 = V::mul(V::mul(V::mul(two, p2), xn), yn);
+      const D xd = V::add(V::add(V::mul(xn, radial), xnyn2p1), V::mul(p2, V::add(r2, V::mul(V::mul(two, xn), xn))));
+      const D yd = V::add(V::add(V::mul(yn, radial), V::mul(p1, V::add(r2, V::mul(V::mul(two, yn), yn)))), xnyn2p2);
+      const D pu = V::add(V::mul(fx, xd), cx);
+      const D pv = V::add(V::mul(fy, yd), cy);
+
+      // Which policy applies: inside the image and the field of view, or below the image.
+      const M columns = V::both(V::ge(pu, lo_edge), V::lt(pu, u_edge));
+      const M rows = V::both(V::ge(pv, lo_edge), V::lt(pv, v_edge));
+      const M inside = V::both(V::both(front, V::le(r2, fov)), V::both(columns, rows));
+      const M below = V::both(below_reads, V::both(front, V::ge(pv, v_edge)));
+      V::store(u + j, pu);
+      V::store(v + j, pv);
+      finite[j / L] = V::both(V::lt(V::abs(x), infinity), V::lt(V::abs(y), infinity));
+      readable[j / L] = V::either(inside, below);
+    }
+
+    for (std::size_t j = 0; j < n; j += L) {
+      // Bilinear interpolation between pixel centres, constant beyond the outermost ones
+      // (NaN-safe clamps: a non-finite point's score is decided below).
+      const D pu = V::load(u + j), pv = V::load(v + j);
+      const D uc = V::select(V::ge(pu, zero), V::select(V::le(pu, u_max), pu, u_max), zero);
+      const D vc = V::select(V::ge(pv, zero), V::select(V::le(pv, v_max), pv, v_max), zero);
+      const I u0 = V::min_int(V::truncate(uc), u_last), v0 = V::min_int(V::truncate(vc), v_last);
+      const D a = V::sub(uc, V::to_double(u0)), b = V::sub(vc, V::to_double(v0));
+      const I index = V::add_int(V::mul_int(v0, stride), u0);
+      F s00, s10, s01, s11;
+      V::gather_pairs(in.data, index, u_step, s00, s10);
+      V::gather_pairs(in.data, V::add_int(index, v_step), u_step, s01, s11);
+      // The differences of neighbouring pixels are taken in float, then widened.
+      const D top = V::add(V::widen(s00), V::mul(a, V::widen(V::sub_float(s10, s00))));
+      const D bottom = V::add(V::widen(s01), V::mul(a, V::widen(V::sub_float(s11, s01))));
+      const D value = V::add(top, V::mul(b, V::sub(bottom, top)));
+      // Non-finite points score 1, unreadable ones the policy's value.
+      V::store_unaligned(scores + i + j, V::select(finite[j / L], V::select(readable[j / L], value, out_value), one));
+    }
+  }
+  return done;
+}
+
+}  // namespace
+}  // namespace saferpath::tsm
