@@ -22,6 +22,9 @@ set(SAFERPATH_PLUGIN_FOLDERS
   tracker/pd
   tracker/mpc
 )
+# Lane operations and CPU feature checks for code vectorised per instruction set (a static
+# library, not a plugin; defines saferpath_add_lane_sources()).
+add_subdirectory(simd)
 # Code shared by several refiner plugins (a static library, not a plugin).
 add_subdirectory(refiner/common)
 # Code shared by the learned-model plugins (gnm, vint, nomad, depth_anything_v2).

@@ -17,6 +17,7 @@
 
 #include "free_space_classifier.h"
 #include "free_space_refinement.h"
+#include "cpu_features.h"
 #include "saferpath/camera_model.h"
 #include "score_lookup.h"
 #include "signed_score.h"
@@ -266,8 +267,8 @@ TEST(TsmScoreField, EveryInstructionSetGivesThePortableScoresBitForBit) {
   points[17] = {-0.1, 0.2};
   using Kernel = std::size_t (*)(const ScoreLookUp&, const double*, std::size_t, double*);
   std::vector<std::pair<const char*, Kernel>> kernels;
-  if (avx2_available()) kernels.push_back({"avx2", &score_avx2});
-  if (avx512_available()) kernels.push_back({"avx512", &score_avx512});
+  if (simd::cpu_has_avx2()) kernels.push_back({"avx2", &score_avx2});
+  if (simd::cpu_has_avx512f()) kernels.push_back({"avx512", &score_avx512});
   if (kernels.empty()) GTEST_SKIP() << "no vector instruction set on this CPU";
   for (const ViewPolicy& policy : {ViewPolicy{}, ViewPolicy{0.3, false, 0.0}, ViewPolicy{1.0, true, 0.2}}) {
     const TsmScoreField field(img, cam, policy, "test");

@@ -31,12 +31,8 @@ void score_portable(const ScoreLookUp& look_up, const double* xy, std::size_t co
 
 // Vectorised versions: they score the first count - count % lanes points and return how many
 // they did (0 when the image is narrower than 2 columns). Call only when the CPU has the
-// instruction set (avx2_available(), avx512_available()); defined on x86-64 only.
+// instruction set (simd::cpu_has_avx2(), simd::cpu_has_avx512f()); defined on x86-64 only.
 std::size_t score_avx2(const ScoreLookUp& look_up, const double* xy, std::size_t count, double* scores);
 std::size_t score_avx512(const ScoreLookUp& look_up, const double* xy, std::size_t count, double* scores);
-
-// True when the CPU (and the operating system) supports the instruction set.
-bool avx2_available();
-bool avx512_available();
 
 }  // namespace saferpath::tsm

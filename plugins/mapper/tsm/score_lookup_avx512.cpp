@@ -1,64 +1,12 @@
-// The batch look-up with AVX-512F, eight points at a time. Compiled with -mavx512f
-// -ffp-contract=off (AVX-512F has FMA: without the flag the compiler could fuse a product and a
-// sum, which rounds differently from the portable version).
-#include <immintrin.h>
-
+// The batch look-up with AVX-512F, eight points at a time (saferpath_add_lane_sources).
+#include "lanes_avx512.h"
 #include "score_lookup_lanes.h"
 
 namespace saferpath::tsm {
-namespace {
-
-struct Avx512 {
-  static constexpr std::size_t kLanes = 8;
-  using D = __m512d;
-  using M = __mmask8;
-  using I = __m256i;
-  using F = __m256;
-  static D set(double x) { return _mm512_set1_pd(x); }
-  static D load(const double* p) { return _mm512_load_pd(p); }
-  static void store(double* p, D x) { _mm512_store_pd(p, x); }
-  static void store_unaligned(double* p, D x) { _mm512_storeu_pd(p, x); }
-  // The even doubles of 8 interleaved points are x, the odd ones y.
-  static void load_points(const double* xy, D& x, D& y) {
-    const __m512d lo = _mm512_loadu_pd(xy), hi = _mm512_loadu_pd(xy + 8);
-    x = _mm512_permutex2var_pd(lo, _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14), hi);
-    y = _mm512_permutex2var_pd(lo, _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15), hi);
-  }
-  static D add(D a, D b) { return _mm512_add_pd(a, b); }
-  static D sub(D a, D b) { return _mm512_sub_pd(a, b); }
-  static D mul(D a, D b) { return _mm512_mul_pd(a, b); }
-  static D div(D a, D b) { return _mm512_div_pd(a, b); }
-  static D abs(D a) { return _mm512_abs_pd(a); }
-  static M lt(D a, D b) { return _mm512_cmp_pd_mask(a, b, _CMP_LT_OQ); }
-  static M le(D a, D b) { return _mm512_cmp_pd_mask(a, b, _CMP_LE_OQ); }
-  static M ge(D a, D b) { return _mm512_cmp_pd_mask(a, b, _CMP_GE_OQ); }
-  static M gt(D a, D b) { return _mm512_cmp_pd_mask(a, b, _CMP_GT_OQ); }
-  static M both(M a, M b) { return static_cast<M>(a & b); }
-  static M either(M a, M b) { return static_cast<M>(a | b); }
-  static M mask(bool on) { return on ? static_cast<M>(0xFF) : static_cast<M>(0); }
-  static D select(M m, D yes, D no) { return _mm512_mask_blend_pd(m, no, yes); }
-  static I truncate(D a) { return _mm512_cvttpd_epi32(a); }
-  static D to_double(I a) { return _mm512_cvtepi32_pd(a); }
-  static I set_int(int a) { return _mm256_set1_epi32(a); }
-  static I add_int(I a, I b) { return _mm256_add_epi32(a, b); }
-  static I mul_int(I a, I b) { return _mm256_mullo_epi32(a, b); }
-  static I min_int(I a, I b) { return _mm256_min_epi32(a, b); }
-  // The float pairs (p[i], p[i + 1]) at the eight indices: a gather of 8-byte pairs whose low
-  // halves are the left floats and high halves the right ones (step is 1: width >= 2).
-  static void gather_pairs(const float* base, I index, int /*step*/, F& left, F& right) {
-    const __m512i pairs = _mm512_i32gather_epi64(index, base, 4);
-    left = _mm256_castsi256_ps(_mm512_cvtepi64_epi32(pairs));
-    right = _mm256_castsi256_ps(_mm512_cvtepi64_epi32(_mm512_srli_epi64(pairs, 32)));
-  }
-  static F sub_float(F a, F b) { return _mm256_sub_ps(a, b); }
-  static D widen(F a) { return _mm512_cvtps_pd(a); }
-};
-
-}  // namespace
 
 std::size_t score_avx512(const ScoreLookUp& look_up, const double* xy, std::size_t count, double* scores) {
   if (look_up.width < 2) return 0;
-  return score_lanes<Avx512>(look_up, xy, count, scores);
+  return score_lanes<simd::Avx512Lanes>(look_up, xy, count, scores);
 }
 
 }  // namespace saferpath::tsm

@@ -1,18 +1,9 @@
 #pragma once
-// The one definition of the batch look-up (score_lookup.h), written over a few operations on
-// "lanes" of doubles that each instruction set supplies (a traits class V):
-//
-//   V::kLanes; V::D (doubles), V::M (lane mask), V::I (int32s), V::F (floats);
-//   set, load, store, load_points, add, sub, mul, div, abs, lt, le, ge, gt, both, either,
-//   mask(bool), select(mask, yes, no), truncate, to_double, set_int, add_int, mul_int,
-//   min_int, gather_pairs(base, index, step, left, right), sub_float, widen.
-//
-// The portable version instantiates it with one lane (score_lookup.cpp), the vectorised ones
-// with AVX2 and AVX-512 (score_lookup_avx2.cpp, score_lookup_avx512.cpp): the same IEEE
-// operations in the same order in every lane, hence bit-identical scores. The vector
-// translation units are compiled with -m flags and -ffp-contract=off; so that no code built for
-// a wider instruction set can be linked into the portable paths, this header uses nothing but
-// the traits and plain arithmetic, and everything in it has internal linkage.
+// The one definition of the batch look-up (score_lookup.h), a template over the lane
+// operations of plugins/simd/lanes_one.h: instantiated with one lane (score_lookup.cpp), AVX2
+// and AVX-512 (score_lookup_avx2.cpp, score_lookup_avx512.cpp), bit-identical in every one.
+// Uses nothing but the lane operations and plain arithmetic, with internal linkage (see
+// lanes_one.h for why).
 
 #include <cstddef>
 
@@ -105,7 +96,7 @@ std::size_t score_lanes(const ScoreLookUp& in, const double* xy, std::size_t cou
       const D bottom = V::add(V::widen(s01), V::mul(a, V::widen(V::sub_float(s11, s01))));
       const D value = V::add(top, V::mul(b, V::sub(bottom, top)));
       // Non-finite points score 1, unreadable ones the policy's value.
-      V::store_unaligned(scores + i + j, V::select(finite[j / L], V::select(readable[j / L], value, out_value), one));
+      V::storeu(scores + i + j, V::select(finite[j / L], V::select(readable[j / L], value, out_value), one));
     }
   }
   return done;

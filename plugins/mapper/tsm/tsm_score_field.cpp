@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "cpu_features.h"
+
 namespace saferpath::tsm {
 
 TsmScoreField::TsmScoreField(cv::Mat score, const CameraModel& camera, const ViewPolicy& policy,
@@ -108,8 +110,8 @@ void TsmScoreField::score(const Point2* points, std::size_t count, double* score
   const double* xy = &points->x;
   std::size_t done = 0;
 #if defined(__x86_64__) || defined(__i386__)
-  if (avx512_available()) done = score_avx512(look_up_, xy, count, scores);
-  if (avx2_available()) done += score_avx2(look_up_, xy + 2 * done, count - done, scores + done);
+  if (simd::cpu_has_avx512f()) done = score_avx512(look_up_, xy, count, scores);
+  if (simd::cpu_has_avx2()) done += score_avx2(look_up_, xy + 2 * done, count - done, scores + done);
 #endif
   score_portable(look_up_, xy + 2 * done, count - done, scores + done);
 }

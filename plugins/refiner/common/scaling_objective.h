@@ -18,6 +18,7 @@
 #include "saferpath/score_field.h"
 #include "saferpath/trajectory.h"
 #include "saferpath/tube.h"
+#include "scaling_kernels.h"
 
 namespace saferpath::refiner {
 
@@ -45,6 +46,8 @@ class ScalingObjective {
  public:
   // `guidance` in the robot frame at capture (>= 1 pose); `field` must outlive the object.
   ScalingObjective(const Trajectory& guidance, const ScoreField& field, const ScalingObjectiveSettings& settings);
+  ScalingObjective(const ScalingObjective&) = delete;  // shape_ points into its own members
+  ScalingObjective& operator=(const ScalingObjective&) = delete;
 
   ScalingEvaluation evaluate(double w_x, double w_y);
 
@@ -65,33 +68,18 @@ class ScalingObjective {
   const ScalingObjectiveSettings& settings() const { return settings_; }
 
  private:
-  // The tracking and smoothness sums of one sample.
-  struct GeometryTerms {
-    double tracking = 0.0, smooth = 0.0;
-  };
   void scale_into(double w_x, double w_y, std::vector<Pose2>& poses) const;
-  // Writes the tube points of W = diag(w_x, w_y) to out[0], out[stride], ... (point_count_
-  // of them) and returns the sample's tracking and smoothness sums.
-  GeometryTerms tube_points(double w_x, double w_y, Point2* out, std::size_t stride);
-  // J and feasibility of kSamples consecutive samples (w: their (w_x, w_y) pairs) from their
-  // sums and the scores of their tube points, interleaved: point i of sample k at
-  // scores[i * kSamples + k].
-  template <std::size_t kSamples>
-  void finish(const double* w, const GeometryTerms* terms, const double* scores, ScalingEvaluation* out) const;
-  static constexpr std::size_t kGroup = 4;  // samples finished side by side
 
   const Trajectory& guidance_;
   const ScoreField& field_;
   ScalingObjectiveSettings settings_;
-  std::vector<Point2> reference_heading_;  // unit vectors of the guidance headings
+  std::vector<double> gx_, gy_, qx_, qy_;  // guidance positions and unit heading vectors
   std::vector<double> lateral_;            // offsets across the tube
-  std::vector<Point2> positions_;
-  std::vector<Point2> direction_;          // unit heading of each pose of X_opt
-  std::vector<Point2> segment_;            // unit direction of each segment (inherited when degenerate)
-  std::size_t point_count_ = 0;  // tube_point_count() of the guidance
-  std::vector<Point2> points_;      // tube points of the samples of the last call (see evaluate)
-  std::vector<double> scores_;
-  std::vector<GeometryTerms> terms_;
+  ScalingShape shape_;                     // points into the vectors above
+  std::vector<double> scratch_;
+  std::vector<Point2> points_;             // tube points of the samples of the last call (scaling_kernels.h)
+  std::vector<double> scores_, tracking_, smooth_, cost_, max_score_;
+  std::vector<unsigned char> feasible_;
   std::int64_t lookups_ = 0;
 };
 
