@@ -191,7 +191,7 @@ TEST(ScalingObjective, TubePointsEqualTheCoreTubeOfTheScaledTrajectory) {
     objective.evaluate(wx, wy);
     std::vector<Point2> expected;
     append_tube_points(objective.trajectory(wx, wy).poses, settings.tube, expected);
-    const std::vector<Point2>& got = objective.last_tube_points();
+    const std::vector<Point2> got = objective.last_tube_points();
     ASSERT_EQ(got.size(), expected.size());
     for (std::size_t k = 0; k < got.size(); ++k) {
       EXPECT_NEAR(got[k].x, expected[k].x, 1e-12) << i << " " << k;

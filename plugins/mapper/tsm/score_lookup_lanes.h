@@ -27,6 +27,7 @@ std::size_t score_lanes(const ScoreLookUp& in, const double* xy, std::size_t cou
   const D k1 = V::set(in.k1), k2 = V::set(in.k2), k3 = V::set(in.k3), p1 = V::set(in.p1), p2 = V::set(in.p2);
   const D fx = V::set(in.fx), fy = V::set(in.fy), cx = V::set(in.cx), cy = V::set(in.cy), fov = V::set(in.fov_r2);
   const D one = V::set(1.0), two = V::set(2.0), zero = V::set(0.0);
+  const D two_p1 = V::mul(two, p1), two_p2 = V::mul(two, p2);  // the same products as in the loop
   const D min_depth = V::set(1e-6), infinity = V::set(__builtin_huge_val());
   const D w = V::set(in.width), h = V::set(in.height);
   const D lo_edge = V::set(-0.5), u_edge = V::sub(w, V::set(0.5)), v_edge = V::sub(h, V::set(0.5));
@@ -61,8 +62,8 @@ std::size_t score_lanes(const ScoreLookUp& in, const double* xy, std::size_t cou
       const D xn = V::mul(X, inv), yn = V::mul(Y, inv);
       const D r2 = V::add(V::mul(xn, xn), V::mul(yn, yn));
       const D radial = V::add(one, V::mul(r2, V::add(k1, V::mul(r2, V::add(k2, V::mul(r2, k3))))));
-      const D xnyn2p1 = V::mul(V::mul(V::mul(two, p1), xn), yn);
-      const D xnyn2p2 = V::mul(V::mul(V::mul(two, p2), xn), yn);
+      const D xnyn2p1 = V::mul(V::mul(two_p1, xn), yn);
+      const D xnyn2p2 = V::mul(V::mul(two_p2, xn), yn);
       const D xd = V::add(V::add(V::mul(xn, radial), xnyn2p1), V::mul(p2, V::add(r2, V::mul(V::mul(two, xn), xn))));
       const D yd = V::add(V::add(V::mul(yn, radial), V::mul(p1, V::add(r2, V::mul(V::mul(two, yn), yn)))), xnyn2p2);
       const D pu = V::add(V::mul(fx, xd), cx);

@@ -7,9 +7,21 @@
 
 namespace saferpath::refiner {
 
+namespace {
+
+// Grows `buffer` to at least `size` elements (never shrinks, so that a later larger call does
+// not clear the elements again).
+template <class T>
+T* at_least(std::vector<T>& buffer, std::size_t size) {
+  if (buffer.size() < size) buffer.resize(size);
+  return buffer.data();
+}
+
+}  // namespace
+
 ScalingObjective::ScalingObjective(const Trajectory& guidance, const ScoreField& field,
-                                   const ScalingObjectiveSettings& settings)
-    : guidance_(guidance), field_(field), settings_(settings) {
+                                   const ScalingObjectiveSettings& settings, ScalingWorkspace* workspace)
+    : guidance_(guidance), field_(field), settings_(settings), ws_(workspace ? *workspace : own_workspace_) {
   const std::size_t n = guidance.size();
   for (const Pose2& p : guidance.poses) {
     gx_.push_back(p.x);
@@ -20,7 +32,7 @@ ScalingObjective::ScalingObjective(const Trajectory& guidance, const ScoreField&
   const int lateral = std::max(1, settings.tube.lateral_points);
   for (int j = 0; j < lateral; ++j)
     lateral_.push_back(lateral == 1 ? 0.0 : settings.tube.width * (static_cast<double>(j) / (lateral - 1) - 0.5));
-  scratch_.resize(scaling_scratch_size(n));
+  at_least(ws_.scratch, scaling_scratch_size(n));
   shape_.poses = n;
   shape_.gx = gx_.data();
   shape_.gy = gy_.data();
@@ -60,14 +72,15 @@ void ScalingObjective::evaluate(const double* w, std::size_t count, ScalingEvalu
   // groups of 8 (AVX-512) or 4 (AVX2) samples side by side where the CPU can, the rest one by
   // one; the same bits either way (scaling_kernels.h).
   const std::size_t P = shape_.point_count;
-  points_.resize(P * count);
-  scores_.resize(P * count);
-  tracking_.assign(count, 0.0);
-  smooth_.assign(count, 0.0);
-  cost_.resize(count);
-  max_score_.resize(count);
-  feasible_.resize(count);
-  double* const xy = points_.empty() ? nullptr : &points_[0].x;
+  Point2* const points = at_least(ws_.points, P * count);
+  double* const scores = at_least(ws_.scores, P * count);
+  double* const tracking = at_least(ws_.tracking, count);
+  double* const smooth = at_least(ws_.smooth, count);
+  double* const cost = at_least(ws_.cost, count);
+  double* const max_score = at_least(ws_.max_score, count);
+  unsigned char* const feasible = at_least(ws_.feasible, count);
+  last_count_ = count;
+  double* const xy = P * count == 0 ? nullptr : &points->x;
   // How many samples each version takes: the same split for the geometry and the finish.
   std::size_t wide = 0, narrow = 0;
 #if defined(__x86_64__) || defined(__i386__)
@@ -76,32 +89,35 @@ void ScalingObjective::evaluate(const double* w, std::size_t count, ScalingEvalu
   narrow = lanes >= 4 ? (count - wide) - (count - wide) % 4 : 0;
 #endif
   const std::size_t rest = wide + narrow;
-  if (shape_.poses > 0) {
-    double* const scratch = scratch_.data();
+  if (shape_.poses == 0) {
+    std::fill(tracking, tracking + count, 0.0);
+    std::fill(smooth, smooth + count, 0.0);
+  } else {
+    double* const scratch = ws_.scratch.data();
 #if defined(__x86_64__) || defined(__i386__)
-    if (wide > 0) scaling_geometry_avx512(shape_, w, wide, scratch, xy, tracking_.data(), smooth_.data());
+    if (wide > 0) scaling_geometry_avx512(shape_, w, wide, scratch, xy, tracking, smooth);
     if (narrow > 0)
-      scaling_geometry_avx2(shape_, w + 2 * wide, narrow, scratch, xy + 2 * wide * P, tracking_.data() + wide,
-                            smooth_.data() + wide);
+      scaling_geometry_avx2(shape_, w + 2 * wide, narrow, scratch, xy + 2 * wide * P, tracking + wide, smooth + wide);
 #endif
-    scaling_geometry_portable(shape_, w + 2 * rest, count - rest, scratch, xy + 2 * rest * P, tracking_.data() + rest,
-                              smooth_.data() + rest);
+    scaling_geometry_portable(shape_, w + 2 * rest, count - rest, scratch, xy + 2 * rest * P, tracking + rest,
+                              smooth + rest);
   }
-  field_.score(points_.data(), points_.size(), scores_.data());
-  lookups_ += static_cast<std::int64_t>(points_.size());
-  const double* const scores = scores_.data();
+  field_.score(points, P * count, scores);
+  lookups_ += static_cast<std::int64_t>(P * count);
 #if defined(__x86_64__) || defined(__i386__)
-  if (wide > 0)
-    scaling_finish_avx512(shape_, w, wide, scores, tracking_.data(), smooth_.data(), cost_.data(), max_score_.data(),
-                          feasible_.data());
+  if (wide > 0) scaling_finish_avx512(shape_, w, wide, scores, tracking, smooth, cost, max_score, feasible);
   if (narrow > 0)
-    scaling_finish_avx2(shape_, w + 2 * wide, narrow, scores + wide * P, tracking_.data() + wide,
-                        smooth_.data() + wide, cost_.data() + wide, max_score_.data() + wide, feasible_.data() + wide);
+    scaling_finish_avx2(shape_, w + 2 * wide, narrow, scores + wide * P, tracking + wide, smooth + wide, cost + wide,
+                        max_score + wide, feasible + wide);
 #endif
-  scaling_finish_portable(shape_, w + 2 * rest, count - rest, scores + rest * P, tracking_.data() + rest,
-                          smooth_.data() + rest, cost_.data() + rest, max_score_.data() + rest,
-                          feasible_.data() + rest);
-  for (std::size_t i = 0; i < count; ++i) out[i] = {cost_[i], feasible_[i] != 0, max_score_[i]};
+  scaling_finish_portable(shape_, w + 2 * rest, count - rest, scores + rest * P, tracking + rest, smooth + rest,
+                          cost + rest, max_score + rest, feasible + rest);
+  for (std::size_t i = 0; i < count; ++i) out[i] = {cost[i], feasible[i] != 0, max_score[i]};
+}
+
+std::vector<Point2> ScalingObjective::last_tube_points() const {
+  const std::size_t n = shape_.point_count * last_count_;
+  return std::vector<Point2>(ws_.points.begin(), ws_.points.begin() + static_cast<std::ptrdiff_t>(n));
 }
 
 Trajectory ScalingObjective::trajectory(double w_x, double w_y) const {

@@ -34,6 +34,15 @@ struct ScalingObjectiveSettings {
 };
 
 // One evaluation of J.
+// Buffers of a ScalingObjective, which its owner can keep between objectives (one per solve)
+// so that repeated solves do not allocate and clear them again. Used by one objective at a time.
+struct ScalingWorkspace {
+  std::vector<double> scratch;
+  std::vector<Point2> points;  // tube points of the samples of the last call (scaling_kernels.h)
+  std::vector<double> scores, tracking, smooth, cost, max_score;
+  std::vector<unsigned char> feasible;
+};
+
 struct ScalingEvaluation {
   double cost = 0.0;
   bool feasible = false;
@@ -44,8 +53,10 @@ struct ScalingEvaluation {
 // is used by one thread at a time.
 class ScalingObjective {
  public:
-  // `guidance` in the robot frame at capture (>= 1 pose); `field` must outlive the object.
-  ScalingObjective(const Trajectory& guidance, const ScoreField& field, const ScalingObjectiveSettings& settings);
+  // `guidance` in the robot frame at capture (>= 1 pose); `field` must outlive the object, and
+  // so must `workspace` when given (otherwise the object has its own).
+  ScalingObjective(const Trajectory& guidance, const ScoreField& field, const ScalingObjectiveSettings& settings,
+                   ScalingWorkspace* workspace = nullptr);
   ScalingObjective(const ScalingObjective&) = delete;  // shape_ points into its own members
   ScalingObjective& operator=(const ScalingObjective&) = delete;
 
@@ -63,7 +74,7 @@ class ScalingObjective {
 
   // The tube points of the last one-sample evaluate() call: the same points, in the same order,
   // as append_tube_points() gives for trajectory(w_x, w_y) (computed without trigonometry).
-  const std::vector<Point2>& last_tube_points() const { return points_; }
+  std::vector<Point2> last_tube_points() const;
 
   const ScalingObjectiveSettings& settings() const { return settings_; }
 
@@ -76,10 +87,9 @@ class ScalingObjective {
   std::vector<double> gx_, gy_, qx_, qy_;  // guidance positions and unit heading vectors
   std::vector<double> lateral_;            // offsets across the tube
   ScalingShape shape_;                     // points into the vectors above
-  std::vector<double> scratch_;
-  std::vector<Point2> points_;             // tube points of the samples of the last call (scaling_kernels.h)
-  std::vector<double> scores_, tracking_, smooth_, cost_, max_score_;
-  std::vector<unsigned char> feasible_;
+  ScalingWorkspace own_workspace_;
+  ScalingWorkspace& ws_;   // own_workspace_ or the owner's
+  std::size_t last_count_ = 0;  // samples of the last evaluate() call
   std::int64_t lookups_ = 0;
 };
 

@@ -63,15 +63,14 @@ class MpSvesRefiner final : public Refiner {
   }
 
   Refinement refine(const RefinementRequest& request) override {
-    ScalingObjective objective(request.guidance, request.field, objective_);
+    ScalingObjective objective(request.guidance, request.field, objective_, &workspace_);
     const Eigen::Vector2d start = warm_start_ && previous_ ? *previous_ : Eigen::Vector2d(1.0, 1.0);
     static_assert(sizeof(Eigen::Vector2d) == 2 * sizeof(double), "decision values are read as (w_x, w_y) pairs");
-    std::vector<ScalingEvaluation> evaluations;
     const SvesResult r = optimizer_.minimize_batch(
         [&](const Eigen::Vector2d* w, std::size_t count, SvesEvaluation* out) {
-          evaluations.resize(count);
-          objective.evaluate(w->data(), count, evaluations.data());
-          for (std::size_t i = 0; i < count; ++i) out[i] = {evaluations[i].cost, evaluations[i].feasible};
+          if (evaluations_.size() < count) evaluations_.resize(count);
+          objective.evaluate(w->data(), count, evaluations_.data());
+          for (std::size_t i = 0; i < count; ++i) out[i] = {evaluations_[i].cost, evaluations_[i].feasible};
         },
         start);
 
@@ -141,6 +140,8 @@ class MpSvesRefiner final : public Refiner {
   }
 
   ScalingObjectiveSettings objective_;
+  ScalingWorkspace workspace_;  // the objective's buffers, kept between solves
+  std::vector<ScalingEvaluation> evaluations_;
   SvesOptimizer optimizer_;
   std::uint64_t seed_;
   bool warm_start_;
