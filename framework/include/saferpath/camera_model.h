@@ -133,10 +133,13 @@ class GroundProjector {
   // The constants of the map, for vectorised callers (the TSM's batch look-up), which must
   // evaluate the same expressions in the same order as project() to get its values.
   struct Coefficients {
-    const double* a;  // 9 values, rows X, Y, Z as a[3i] x + a[3i+1] y + a[3i+2]
+    std::array<double, 9> a;  // rows X, Y, Z as a[3i] x + a[3i+1] y + a[3i+2]
     double k1, k2, p1, p2, k3, fx, fy, cx, cy, fov_r2;
   };
-  Coefficients coefficients() const { return {a_, k1_, k2_, p1_, p2_, k3_, fx_, fy_, cx_, cy_, fov_r2_}; }
+  Coefficients coefficients() const {
+    return {{a_[0], a_[1], a_[2], a_[3], a_[4], a_[5], a_[6], a_[7], a_[8]}, k1_, k2_, p1_, p2_, k3_, fx_, fy_, cx_, cy_,
+            fov_r2_};
+  }
 
  private:
   double a_[9];  // rows: X, Y, Z as a x + b y + c

@@ -42,7 +42,7 @@ TsmScoreField::TsmScoreField(cv::Mat score, const CameraModel& camera, const Vie
   look_up_.near_x = near_floor_x_;
   look_up_.behind = -policy_.near_floor_behind;
   const GroundProjector::Coefficients c = GroundProjector(camera_).coefficients();
-  std::copy(c.a, c.a + 9, look_up_.a);
+  std::copy(c.a.begin(), c.a.end(), look_up_.a);
   look_up_.k1 = c.k1;
   look_up_.k2 = c.k2;
   look_up_.k3 = c.k3;
