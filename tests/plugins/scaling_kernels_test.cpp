@@ -121,40 +121,6 @@ struct Version {
   Finish finish;
 };
 
-// The shape ScalingObjective builds, for the kernels called directly.
-struct Shape {
-  explicit Shape(const Case& c) {
-    for (const Pose2& q : c.guidance.poses) {
-      gx.push_back(q.x);
-      gy.push_back(q.y);
-      qx.push_back(std::cos(q.theta));
-      qy.push_back(std::sin(q.theta));
-    }
-    for (int j = 0; j < c.settings.tube.lateral_points; ++j)
-      lateral.push_back(c.settings.tube.width * (static_cast<double>(j) / (c.settings.tube.lateral_points - 1) - 0.5));
-    s.poses = gx.size();
-    s.gx = gx.data();
-    s.gy = gy.data();
-    s.qx = qx.data();
-    s.qy = qy.data();
-    s.lateral = lateral.data();
-    s.lateral_count = lateral.size();
-    s.interpolation = c.settings.tube.interpolation;
-    s.first_pose = c.settings.tube.first_pose;
-    s.point_count = tube_point_count(gx.size(), c.settings.tube);
-    s.q_x = 100;
-    s.q_y = 90;
-    s.q_theta = 50;
-    s.limit = -0.08;
-    s.safety_weight = 50;
-    s.regularization_weight = 0.7;
-    s.smoothness_weight = 5;
-    s.penalty_weight = 100;
-  }
-  std::vector<double> gx, gy, qx, qy, lateral;
-  refiner::ScalingShape s;
-};
-
 // Element of sample `sample`, point `i` in a version's layout (scaling_kernels.h).
 std::size_t at(std::size_t sample, std::size_t i, std::size_t lanes, std::size_t points) {
   return (sample - sample % lanes) * points + i * lanes + sample % lanes;
@@ -168,12 +134,14 @@ TEST(ScalingKernels, EveryInstructionSetGivesThePortableResultsBitForBit) {
   if (versions.empty()) GTEST_SKIP() << "no vector instruction set on this CPU";
   constexpr std::size_t kSamples = 40;  // a multiple of 4 and 8
   const Case c = make_case(kSamples);
-  const Shape shape(c);
-  const std::size_t P = shape.s.point_count;
-  std::vector<double> scratch(refiner::scaling_scratch_size(shape.s.poses));
+  const UniformScoreField unused(0.0);
+  const refiner::ScalingObjective objective(c.guidance, unused, c.settings);
+  const refiner::ScalingShape& shape = objective.shape();  // the kernels are called directly
+  const std::size_t P = shape.point_count;
+  std::vector<double> scratch(refiner::scaling_scratch_size(shape.poses));
 
   std::vector<double> points(2 * P * kSamples), tracking(kSamples), smooth(kSamples);
-  ASSERT_EQ(refiner::scaling_geometry_portable(shape.s, c.w.data(), kSamples, scratch.data(), points.data(),
+  ASSERT_EQ(refiner::scaling_geometry_portable(shape, c.w.data(), kSamples, scratch.data(), points.data(),
                                                tracking.data(), smooth.data()),
             kSamples);
   // Scores per sample and point: some NaN, some over the limit, some at it.
@@ -183,12 +151,12 @@ TEST(ScalingKernels, EveryInstructionSetGivesThePortableResultsBitForBit) {
   for (std::size_t k = 0; k < scores.size(); ++k) scores[k] = k % 17 == 0 ? std::nan("") : k % 13 == 0 ? -0.08 : score(rng);
   std::vector<double> cost(kSamples), highest(kSamples);
   std::vector<unsigned char> feasible(kSamples);
-  refiner::scaling_finish_portable(shape.s, c.w.data(), kSamples, scores.data(), tracking.data(), smooth.data(),
+  refiner::scaling_finish_portable(shape, c.w.data(), kSamples, scores.data(), tracking.data(), smooth.data(),
                                    cost.data(), highest.data(), feasible.data());
 
   for (const Version& v : versions) {
     std::vector<double> vp(points.size()), vt(kSamples), vs(kSamples);
-    ASSERT_EQ(v.geometry(shape.s, c.w.data(), kSamples, scratch.data(), vp.data(), vt.data(), vs.data()), kSamples);
+    ASSERT_EQ(v.geometry(shape, c.w.data(), kSamples, scratch.data(), vp.data(), vt.data(), vs.data()), kSamples);
     for (std::size_t sample = 0; sample < kSamples; ++sample) {
       ASSERT_TRUE(same_bits(vt[sample], tracking[sample])) << v.name << " tracking " << sample;
       ASSERT_TRUE(same_bits(vs[sample], smooth[sample])) << v.name << " smoothness " << sample;
@@ -202,7 +170,7 @@ TEST(ScalingKernels, EveryInstructionSetGivesThePortableResultsBitForBit) {
       for (std::size_t i = 0; i < P; ++i) laid_out[at(sample, i, v.lanes, P)] = scores[sample * P + i];
     std::vector<double> vc(kSamples), vh(kSamples);
     std::vector<unsigned char> vf(kSamples);
-    ASSERT_EQ(v.finish(shape.s, c.w.data(), kSamples, laid_out.data(), tracking.data(), smooth.data(), vc.data(),
+    ASSERT_EQ(v.finish(shape, c.w.data(), kSamples, laid_out.data(), tracking.data(), smooth.data(), vc.data(),
                        vh.data(), vf.data()),
               kSamples);
     for (std::size_t sample = 0; sample < kSamples; ++sample) {

@@ -78,6 +78,9 @@ class ScalingObjective {
 
   const ScalingObjectiveSettings& settings() const { return settings_; }
 
+  // What the per-sample arithmetic reads (scaling_kernels.h); valid while the object lives.
+  const ScalingShape& shape() const { return shape_; }
+
  private:
   void scale_into(double w_x, double w_y, std::vector<Pose2>& poses) const;
 
