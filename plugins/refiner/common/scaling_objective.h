@@ -10,7 +10,10 @@
 //        + w_pen Σ_{p ∈ tube} max(0, S(p) − δ)                  optional constraint penalty
 //   feasible  ⇔  S(p) ≤ δ for every tube point p
 //
-// Headings of X_opt come from its own geometry (direction of travel), not from the reference.
+// Headings of X_opt come from its own geometry (direction of travel), not from the reference;
+// the heading error's atan2 is simd::lane_atan2 (within 1e-15 of libm's). The per-sample
+// arithmetic runs on 8 or 4 samples side by side where the CPU can (scaling_kernels.h), with
+// the same bits as one at a time.
 
 #include <cstdint>
 #include <vector>
@@ -33,7 +36,6 @@ struct ScalingObjectiveSettings {
   TubeSpec tube;
 };
 
-// One evaluation of J.
 // Buffers of a ScalingObjective, which its owner can keep between objectives (one per solve)
 // so that repeated solves do not allocate and clear them again. Used by one objective at a time.
 struct ScalingWorkspace {
@@ -43,6 +45,7 @@ struct ScalingWorkspace {
   std::vector<unsigned char> feasible;
 };
 
+// One evaluation of J.
 struct ScalingEvaluation {
   double cost = 0.0;
   bool feasible = false;
