@@ -42,8 +42,8 @@ std::size_t score_lanes(const ScoreLookUp& in, const double* xy, std::size_t cou
   // Two passes over blocks of points, projection then interpolation: each pass's chain of
   // dependent instructions is short enough for the CPU to overlap many iterations.
   constexpr std::size_t kBlock = 64;
-  alignas(64) double u[kBlock], v[kBlock];
-  M finite[kBlock / L], readable[kBlock / L];
+  alignas(64) double u[kBlock], v[kBlock], fallback[kBlock];  // fallback: the score if not readable
+  M readable[kBlock / L];
   const std::size_t done = count - count % L;
   for (std::size_t i = 0; i < done; i += kBlock) {
     const std::size_t n = done - i < kBlock ? done - i : kBlock;
@@ -74,10 +74,12 @@ std::size_t score_lanes(const ScoreLookUp& in, const double* xy, std::size_t cou
       const M rows = V::both(V::ge(pv, lo_edge), V::lt(pv, v_edge));
       const M inside = V::both(V::both(front, V::le(r2, fov)), V::both(columns, rows));
       const M below = V::both(below_reads, V::both(front, V::ge(pv, v_edge)));
+      // Non-finite points score 1, unreadable ones the policy's value.
+      const M finite = V::both(V::lt(V::abs(x), infinity), V::lt(V::abs(y), infinity));
       V::store(u + j, pu);
       V::store(v + j, pv);
-      finite[j / L] = V::both(V::lt(V::abs(x), infinity), V::lt(V::abs(y), infinity));
-      readable[j / L] = V::either(inside, below);
+      V::store(fallback + j, V::select(finite, out_value, one));
+      readable[j / L] = V::both(finite, V::either(inside, below));
     }
 
     for (std::size_t j = 0; j < n; j += L) {
@@ -96,8 +98,7 @@ std::size_t score_lanes(const ScoreLookUp& in, const double* xy, std::size_t cou
       const D top = V::add(V::widen(s00), V::mul(a, V::widen(V::sub_float(s10, s00))));
       const D bottom = V::add(V::widen(s01), V::mul(a, V::widen(V::sub_float(s11, s01))));
       const D value = V::add(top, V::mul(b, V::sub(bottom, top)));
-      // Non-finite points score 1, unreadable ones the policy's value.
-      V::storeu(scores + i + j, V::select(finite[j / L], V::select(readable[j / L], value, out_value), one));
+      V::storeu(scores + i + j, V::select(readable[j / L], value, V::load(fallback + j)));
     }
   }
   return done;
