@@ -247,7 +247,7 @@ TEST(SvesOptimizer, OfficialSingleGaussianStepByHand) {
 
   SvesParticle particle{{1.0, 1.0}, 0.04 * Eigen::Matrix2d::Identity()};
   const std::vector<Eigen::Vector2d> samples{{1.1, 0.9}, {0.8, 1.2}, {1.0, 1.0}};
-  opt.update(particle, samples, w, Eigen::Vector2d::Zero());
+  opt.update(particle, samples.data(), w, Eigen::Vector2d::Zero());
   // mu' = mu + eta * sum w_i d_i, with d = (0.1, -0.1), (-0.2, 0.2), (0, 0).
   const double mx = 1.0 + 0.7 * (w[0] * 0.1 + w[1] * -0.2);
   const double my = 1.0 + 0.7 * (w[0] * -0.1 + w[1] * 0.2);

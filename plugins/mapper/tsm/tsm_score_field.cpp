@@ -19,69 +19,66 @@ TsmScoreField::TsmScoreField(cv::Mat score, const CameraModel& camera, const Vie
     throw std::invalid_argument("tsm score field: the score image must be a non-empty CV_32FC1");
   if (score_.cols != camera_.width() || score_.rows != camera_.height())
     throw std::invalid_argument("tsm score field: camera size differs from the score image size");
-  data_ = score_.ptr<float>(0);
-  width_ = score_.cols;
-  height_ = score_.rows;
-  stride_ = score_.step1();
+  ScoreLookUp& L = look_up_;
+  L.data = score_.ptr<float>(0);
+  L.stride = score_.step1();
+  L.width = score_.cols;
+  L.height = score_.rows;
+  L.below_reads = policy_.below_view_reads_bottom_row;
+  L.out_value = policy_.out_of_view_value;
   // The nearest floor the camera sees: the farthest back-projection of the bottom row's pixel
   // centres (the bottom row is a curve on the floor with distortion; take its far end so that
   // every moved point lands inside the image).
-  for (int u = 0; u < width_; ++u)
-    if (const auto g = camera_.backproject({static_cast<double>(u), height_ - 1.0}))
-      near_floor_x_ = std::max(near_floor_x_, g->x);
-  near_floor_x_ += 1e-6;
-  near_reads_ = policy_.below_view_reads_bottom_row && near_floor_x_ > 1e-6;
-
-  look_up_.data = data_;
-  look_up_.stride = stride_;
-  look_up_.width = width_;
-  look_up_.height = height_;
-  look_up_.below_reads = policy_.below_view_reads_bottom_row;
-  look_up_.out_value = policy_.out_of_view_value;
-  look_up_.near_reads = near_reads_;
-  look_up_.near_x = near_floor_x_;
-  look_up_.behind = -policy_.near_floor_behind;
+  double near_floor = 0.0;
+  for (int u = 0; u < L.width; ++u)
+    if (const auto g = camera_.backproject({static_cast<double>(u), L.height - 1.0}))
+      near_floor = std::max(near_floor, g->x);
+  L.near_x = near_floor + 1e-6;
+  L.near_reads = policy_.below_view_reads_bottom_row && near_floor > 0.0;
+  L.behind = -policy_.near_floor_behind;
   const GroundProjector::Coefficients c = GroundProjector(camera_).coefficients();
-  std::copy(c.a.begin(), c.a.end(), look_up_.a);
-  look_up_.k1 = c.k1;
-  look_up_.k2 = c.k2;
-  look_up_.k3 = c.k3;
-  look_up_.p1 = c.p1;
-  look_up_.p2 = c.p2;
-  look_up_.fx = c.fx;
-  look_up_.fy = c.fy;
-  look_up_.cx = c.cx;
-  look_up_.cy = c.cy;
-  look_up_.fov_r2 = c.fov_r2;
+  std::copy(c.a.begin(), c.a.end(), L.a);
+  L.k1 = c.k1;
+  L.k2 = c.k2;
+  L.k3 = c.k3;
+  L.p1 = c.p1;
+  L.p2 = c.p2;
+  L.fx = c.fx;
+  L.fy = c.fy;
+  L.cx = c.cx;
+  L.cy = c.cy;
+  L.fov_r2 = c.fov_r2;
 }
 
 Point2 TsmScoreField::near_floor_query(Point2 p) const {
   // Between the robot (from the back of its footprint) and the nearest visible floor: the floor
-  // at the same lateral offset, at
-  // that nearest distance (the official code reads along the camera ray instead, which lands
-  // far to the side for points beside the robot).
-  if (policy_.below_view_reads_bottom_row && near_floor_x_ > 0.0 && p.x >= -policy_.near_floor_behind &&
-      p.x < near_floor_x_)
-    return {near_floor_x_, p.y};
+  // at the same lateral offset, at that nearest distance (the official code reads along the
+  // camera ray instead, which lands far to the side for points beside the robot). The same rule,
+  // from the same values, as the batch look-up's.
+  const ScoreLookUp& L = look_up_;
+  if (L.near_reads && p.x >= L.behind && p.x < L.near_x) return {L.near_x, p.y};
   return p;
 }
 
 bool TsmScoreField::readable(const Pixel& p, bool in_field_of_view) const {
-  if (in_field_of_view && p.u >= -0.5 && p.u < width_ - 0.5 && p.v >= -0.5 && p.v < height_ - 0.5) return true;
+  if (in_field_of_view && p.u >= -0.5 && p.u < look_up_.width - 0.5 && p.v >= -0.5 &&
+      p.v < look_up_.height - 0.5)
+    return true;
   // The floor between the robot and the bottom row, also beside it: the clamped bottom row
   // (which the TSM forces traversable), as the official code's clamping reads it.
-  return policy_.below_view_reads_bottom_row && p.v >= height_ - 0.5;
+  return policy_.below_view_reads_bottom_row && p.v >= look_up_.height - 0.5;
 }
 
 double TsmScoreField::interpolate(double u, double v, double* ds_du, double* ds_dv) const {
   // Bilinear interpolation between pixel centres, constant beyond the outermost centres.
-  const double uc = std::clamp(u, 0.0, width_ - 1.0), vc = std::clamp(v, 0.0, height_ - 1.0);
-  const int u0 = std::min(static_cast<int>(uc), std::max(width_ - 2, 0));
-  const int v0 = std::min(static_cast<int>(vc), std::max(height_ - 2, 0));
-  const int u1 = std::min(u0 + 1, width_ - 1), v1 = std::min(v0 + 1, height_ - 1);
+  const int width = look_up_.width, height = look_up_.height;
+  const double uc = std::clamp(u, 0.0, width - 1.0), vc = std::clamp(v, 0.0, height - 1.0);
+  const int u0 = std::min(static_cast<int>(uc), std::max(width - 2, 0));
+  const int v0 = std::min(static_cast<int>(vc), std::max(height - 2, 0));
+  const int u1 = std::min(u0 + 1, width - 1), v1 = std::min(v0 + 1, height - 1);
   const double a = uc - u0, b = vc - v0;
-  const float* row0 = data_ + static_cast<std::size_t>(v0) * stride_;
-  const float* row1 = data_ + static_cast<std::size_t>(v1) * stride_;
+  const float* row0 = look_up_.data + static_cast<std::size_t>(v0) * look_up_.stride;
+  const float* row1 = look_up_.data + static_cast<std::size_t>(v1) * look_up_.stride;
   const double s00 = row0[u0], s10 = row0[u1], s01 = row1[u0], s11 = row1[u1];
   const double top = s00 + a * (s10 - s00), bottom = s01 + a * (s11 - s01);
   if (ds_du) *ds_du = uc == u ? (1.0 - b) * (s10 - s00) + b * (s11 - s01) : 0.0;

@@ -66,14 +66,9 @@ class TsmScoreField final : public ScoreField {
 
   cv::Mat score_;
   CameraModel camera_;
-  double near_floor_x_ = 0.0;  // metres ahead: the nearest floor the bottom row sees (0 = none)
-  bool near_reads_ = false;    // the near-floor rule applies
   ViewPolicy policy_;
   std::string description_;
-  const float* data_ = nullptr;
-  int width_ = 0, height_ = 0;
-  std::size_t stride_ = 0;  // floats per row
-  ScoreLookUp look_up_;     // what the batch look-up reads
+  ScoreLookUp look_up_;  // the image, its size and the policy's values, as both look-ups read them
 };
 
 }  // namespace saferpath::tsm

@@ -75,12 +75,12 @@ Eigen::Matrix2d SvesOptimizer::repair_covariance(const Eigen::Matrix2d& c) const
   return eig.eigenvectors() * values.asDiagonal() * eig.eigenvectors().transpose();
 }
 
-void SvesOptimizer::update(SvesParticle& particle, const std::vector<Eigen::Vector2d>& samples,
-                           const std::vector<double>& weights, const Eigen::Vector2d& repulsion) const {
-  const double m = static_cast<double>(samples.size());
+void SvesOptimizer::update(SvesParticle& particle, const Eigen::Vector2d* samples, const std::vector<double>& weights,
+                           const Eigen::Vector2d& repulsion) const {
+  const double m = static_cast<double>(weights.size());
   Eigen::Vector2d mean_step = Eigen::Vector2d::Zero();
   Eigen::Matrix2d cov_step = Eigen::Matrix2d::Zero();
-  for (std::size_t i = 0; i < samples.size(); ++i) {
+  for (std::size_t i = 0; i < weights.size(); ++i) {
     const Eigen::Vector2d d = samples[i] - particle.mean;
     mean_step += weights[i] * d;
     cov_step += (weights[i] - 1.0 / m) * d * d.transpose();
@@ -141,7 +141,6 @@ SvesResult SvesOptimizer::minimize_batch(const BatchObjective& objective, const 
     for (std::size_t p = 0; p < P; ++p) consider(batch[p], evaluations[p], s.best_over_all_iterations || s.iterations == 0);
   }
 
-  std::vector<std::vector<Eigen::Vector2d>> samples(P, std::vector<Eigen::Vector2d>(m));
   std::vector<std::vector<double>> costs(P, std::vector<double>(m));
   for (int n = 0; n < s.iterations; ++n) {
     const bool last = n + 1 == s.iterations;
@@ -153,8 +152,7 @@ SvesResult SvesOptimizer::minimize_batch(const BatchObjective& objective, const 
       const Eigen::Matrix2d L = llt.matrixL();
       for (std::size_t i = 0; i < m; ++i) {
         const Eigen::Vector2d eps(normal_(rng_), normal_(rng_));
-        samples[p][i] = (result.particles[p].mean + L * eps).cwiseMax(s.lower).cwiseMin(s.upper);
-        batch[p * m + i] = samples[p][i];
+        batch[p * m + i] = (result.particles[p].mean + L * eps).cwiseMax(s.lower).cwiseMin(s.upper);
       }
     }
     objective(batch.data(), P * m, evaluations.data());
@@ -163,7 +161,7 @@ SvesResult SvesOptimizer::minimize_batch(const BatchObjective& objective, const 
       for (std::size_t i = 0; i < m; ++i) {
         const SvesEvaluation& e = evaluations[p * m + i];
         costs[p][i] = e.cost;
-        consider(samples[p][i], e, eligible);
+        consider(batch[p * m + i], e, eligible);
       }
     }
     // All particles move with the repulsion of the means of this iteration (Jacobi style), so
@@ -173,7 +171,7 @@ SvesResult SvesOptimizer::minimize_batch(const BatchObjective& objective, const 
     if (s.kernel_weight != 0.0 && P > 1)
       for (std::size_t p = 0; p < P; ++p) push[p] = repulsion(result.particles, p, sigma);
     for (std::size_t p = 0; p < P; ++p)
-      update(result.particles[p], samples[p], softmax_weights(costs[p], temperature_for(costs[p])), push[p]);
+      update(result.particles[p], &batch[p * m], softmax_weights(costs[p], temperature_for(costs[p])), push[p]);
     ++result.iterations;
   }
 

@@ -102,8 +102,9 @@ class SvesOptimizer {
   static Eigen::Vector2d repulsion(const std::vector<SvesParticle>& particles, std::size_t p, double sigma);
   // The median-heuristic bandwidth of the particle means (sigma^2 = median d^2 / (2 ln(P+1))).
   static double median_bandwidth(const std::vector<SvesParticle>& particles);
-  // One mean and covariance update of `particle` from samples W_i with weights w_i.
-  void update(SvesParticle& particle, const std::vector<Eigen::Vector2d>& samples, const std::vector<double>& weights,
+  // One mean and covariance update of `particle` from samples W_i (samples[0, weights.size()))
+  // with weights w_i.
+  void update(SvesParticle& particle, const Eigen::Vector2d* samples, const std::vector<double>& weights,
               const Eigen::Vector2d& repulsion) const;
   // Symmetrises C and clamps its eigenvalues to [min_variance, max_variance].
   Eigen::Matrix2d repair_covariance(const Eigen::Matrix2d& c) const;
