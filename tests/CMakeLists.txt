@@ -88,6 +88,12 @@ saferpath_add_test(sim_tests LABELS core SOURCES sim/world_test.cpp sim/camera_r
 
 # Refiners: the NLopt and Ipopt solvers of the same safety problem.
 saferpath_add_test(solver_refiner_tests LABELS core SOURCES plugins/solver_refiners_test.cpp)
+# The ipopt refiner's NLP compiled in directly: its derivatives against finite differences.
+saferpath_add_test(safety_nlp_tests LABELS core
+  SOURCES plugins/safety_nlp_test.cpp ${PROJECT_SOURCE_DIR}/plugins/refiner/ipopt/safety_nlp.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/refiner/ipopt/control_rollout.cpp
+  LINK saferpath_refiner_common saferpath_ipopt)
+target_include_directories(safety_nlp_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/refiner/ipopt)
 add_dependencies(solver_refiner_tests saferpath_refiner_nlopt saferpath_refiner_ipopt)
 
 # The experiment runner (closed-loop trials in the simulator, results folders).

@@ -5,6 +5,7 @@ name: smoke_corridor
 description: Example corridor with unseen boxes; the guidance was planned on the corridor without them.
 guidance_note: "`route` — OMPL RRT* on the prior layer (the scene without its unseen obstacles); surrogate guidance, not GNM/ViNT/NoMaD."
 seed: 7
+tuning_seed: 1007     # the trials parameters may be tuned on (`run --seeds tuning`)
 trials: 4
 time_limit: 70
 robot: {extends: ../robots/turtlebot3_pitched.yaml}

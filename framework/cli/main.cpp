@@ -23,7 +23,7 @@ commands:
   config reference                  print the configuration reference (docs/configuration.md)
   dry-run FILE [--frames N] [--frame-rate HZ] [--control-rate HZ] [--set k=v ...]
                                     run a pipeline over synthetic frames with a kinematic robot
-  run EXPERIMENT [--trials N] [--jobs J] [--workers processes|threads] [--out DIR] [--resume] [--quiet] [--set k=v ...]
+  run EXPERIMENT [--seeds evaluation|tuning] [--trials N] [--jobs J] [--workers processes|threads] [--out DIR] [--resume] [--quiet] [--set k=v ...]
                                     run an experiment in the simulator; print its table
   replay FILE --images DIR [--odom CSV] [--out DIR] [--video] [--frame-rate HZ] [--control-rate HZ] [--set k=v ...]
                                     run a pipeline over recorded frames; write overlay images (and a video)
@@ -59,7 +59,7 @@ int run(const std::vector<std::string>& words) {
   if (command == "config" && sub == "reference") return config_reference(parse_arguments(rest(2), {}, {}));
   if (command == "validate") return validate(parse_arguments(rest(1), {"--set"}, {}));
   if (command == "run")
-    return saferpath::cli::run(parse_arguments(rest(1), {"--set", "--trials", "--jobs", "--workers", "--out"}, {"--resume", "--quiet"}));
+    return saferpath::cli::run(parse_arguments(rest(1), {"--set", "--seeds", "--trials", "--jobs", "--workers", "--out"}, {"--resume", "--quiet"}));
   if (command == "replay")
     return replay(parse_arguments(rest(1), {"--set", "--images", "--odom", "--out", "--frame-rate", "--control-rate"},
                                   {"--video"}));

@@ -13,8 +13,12 @@ namespace saferpath::cli {
 int run(const Arguments& args) {
   if (args.positional.size() != 1) throw UsageError("run takes one EXPERIMENT file");
   PluginRegistry registry(Logger(LogLevel::kError));
+  const std::string seeds = args.value("--seeds", "evaluation");
+  if (seeds != "evaluation" && seeds != "tuning")
+    throw UsageError("--seeds must be 'evaluation' or 'tuning', not '" + seeds + "'");
+  const experiment::SeedSet seed_set = seeds == "tuning" ? experiment::SeedSet::kTuning : experiment::SeedSet::kEvaluation;
   const experiment::ExperimentDocument doc =
-      experiment::load_experiment(args.positional[0], args.values("--set"), registry);
+      experiment::load_experiment(args.positional[0], args.values("--set"), registry, seed_set);
   experiment::RunOptions options;
   options.jobs = static_cast<int>(args.integer("--jobs", 1, 1, 256));
   // Processes by default: Ipopt solves (MUMPS) run one per process at a time, and Ipopt's
@@ -24,7 +28,9 @@ int run(const Arguments& args) {
     throw UsageError("--workers must be 'threads' or 'processes', not '" + workers + "'");
   options.workers = workers == "processes" ? experiment::Workers::kProcesses : experiment::Workers::kThreads;
   if (args.has("--trials")) options.trials = static_cast<int>(args.integer("--trials", 1, 1, 1000000));
-  options.out_dir = args.value("--out", (std::filesystem::path("results") / doc.spec.name).string());
+  // Tuning runs go beside the evaluation results by default, never into them.
+  const std::string default_out = doc.spec.name + (seed_set == experiment::SeedSet::kTuning ? "_tuning" : "");
+  options.out_dir = args.value("--out", (std::filesystem::path("results") / default_out).string());
   options.resume = args.has("--resume");
   options.quiet = args.has("--quiet");
   options.progress_bar = isatty(STDERR_FILENO) != 0;

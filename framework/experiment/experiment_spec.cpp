@@ -19,6 +19,16 @@ ParameterSchema experiment_schema() {
   mission.add_doubles("region", {}, "Region [x_min, y_min, x_max, y_max] for success: leave_region")
       .optional()
       .length(4, 4);
+  mission.add_double("stuck_time", 20.0,
+                     "A failed trial whose robot made no progress towards success for this long before the end "
+                     "is `stuck` (or `collision` when a contact began in that time)")
+      .unit("s")
+      .greater_than(0);
+  mission.add_double("progress_distance", 0.1,
+                     "Progress: the robot comes this much closer to success (the goal, or the region's edge) "
+                     "than ever before")
+      .unit("m")
+      .greater_than(0);
 
   ParameterSchema timing;
   timing.add_double("frame_rate", 2.0, "Camera frames per second (official RATE = 2)").unit("Hz").greater_than(0);
@@ -43,7 +53,12 @@ ParameterSchema experiment_schema() {
   s.add_string("name", "", "Experiment name (results folder and table titles)").required();
   s.add_string("description", "", "What the experiment reproduces");
   s.add_strings("plugin_paths", {}, "Extra folders searched for plugin libraries (relative to this file)");
-  s.add_int("seed", 0, "Experiment seed; trial i uses derive_seed(seed, \"trial/i\")").at_least(0);
+  s.add_int("seed", 0, "Evaluation seed base: trial i uses derive_seed(seed, \"trial/i\"); reported tables")
+      .at_least(0);
+  s.add_int("tuning_seed", 0,
+            "Tuning seed base (`run --seeds tuning`): the trials parameters are chosen on; must differ from seed")
+      .optional()
+      .at_least(0);
   s.add_int("trials", 50, "Trials per method (paired: trial i is the same world for every method)").range(1, 100000);
   s.add_double("time_limit", 60.0, "Simulated time per trial").unit("s").greater_than(0);
   s.add_enum("log_level", "warn", {"debug", "info", "warn", "error", "off"}, "Least severe message logged");
@@ -57,8 +72,10 @@ ParameterSchema experiment_schema() {
   return s;
 }
 
+const char* to_string(SeedSet set) { return set == SeedSet::kTuning ? "tuning" : "evaluation"; }
+
 ExperimentDocument load_experiment(const std::string& path, const std::vector<std::string>& overrides,
-                                   PluginRegistry& registry) {
+                                   PluginRegistry& registry, SeedSet seeds) {
   ExperimentDocument doc;
   doc.path = path;
   ValidatedDocument loaded = load_validated_document(path, overrides, registry, experiment_schema());
@@ -68,7 +85,16 @@ ExperimentDocument load_experiment(const std::string& path, const std::vector<st
   ExperimentSpec& s = doc.spec;
   s.name = p.get_string("name");
   s.description = p.get_string("description");
-  s.seed = static_cast<std::uint64_t>(p.get_int("seed"));
+  s.evaluation_seed = static_cast<std::uint64_t>(p.get_int("seed"));
+  s.has_tuning_seed = p.has("tuning_seed");
+  if (s.has_tuning_seed) {
+    s.tuning_seed = static_cast<std::uint64_t>(p.get_int("tuning_seed"));
+    if (s.tuning_seed == s.evaluation_seed) p.fail("tuning_seed", "must differ from seed (the evaluation seeds)");
+  }
+  if (seeds == SeedSet::kTuning && !s.has_tuning_seed)
+    p.fail("tuning_seed", "is required to run on the tuning seeds (--seeds tuning)");
+  s.seed_set = seeds;
+  s.seed = seeds == SeedSet::kTuning ? s.tuning_seed : s.evaluation_seed;
   s.trials = static_cast<int>(p.get_int("trials"));
   s.time_limit = p.get_double("time_limit");
   s.guidance_note = p.get_string("guidance_note");
@@ -92,6 +118,8 @@ ExperimentDocument load_experiment(const std::string& path, const std::vector<st
   const std::vector<double>& start = m.get_doubles("start");
   s.start = {start[0], start[1], start[2]};
   s.goal_tolerance = m.get_double("goal_tolerance");
+  s.stuck_time = m.get_double("stuck_time");
+  s.progress_distance = m.get_double("progress_distance");
   s.success = m.get_enum("success") == "goal" ? SuccessRule::kReachGoal : SuccessRule::kLeaveRegion;
   if (m.has("goal")) {
     s.has_goal = true;

@@ -44,6 +44,7 @@ std::string to_json_line(const TrialRecord& r) {
             {"solvable", r.solvable},
             {"outcome", r.outcome},
             {"time", r.time},
+            {"last_progress", r.last_progress},
             {"path_length", r.path_length},
             {"collisions", r.collisions},
             {"min_clearance", r.min_clearance},
@@ -74,7 +75,9 @@ TrialRecord trial_record_from_json(const std::string& line) {
     r.success = j.at("success").get<bool>();
     r.solvable = j.value("solvable", true);  // records written before the field existed
     r.outcome = j.at("outcome").get<std::string>();
+    outcome_from_name(r.outcome);  // refuses records of another format
     r.time = j.at("time").get<double>();
+    r.last_progress = j.at("last_progress").get<double>();
     r.path_length = j.at("path_length").get<double>();
     r.collisions = j.at("collisions").get<int>();
     r.min_clearance = j.at("min_clearance").get<double>();

@@ -58,7 +58,9 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
   const fs::path out(options.out_dir);
   fs::create_directories(out);
   const fs::path trials_path = out / "trials.jsonl", timings_path = out / "timings.jsonl";
-  const std::string config = to_yaml(to_config_node(doc.parameters));
+  // The seed set heads the file: a folder of tuning trials never resumes as evaluation trials.
+  const std::string config = "# seeds: " + std::string(to_string(spec.seed_set)) + " (base " +
+                             std::to_string(spec.seed) + ")\n" + to_yaml(to_config_node(doc.parameters));
 
   // Resume only into a folder of the same configuration.
   std::vector<TrialRecord> records;
@@ -252,6 +254,9 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
                              {"experiment", spec.name},
                              {"experiment_file", doc.path},
                              {"seed", spec.seed},
+                             {"seed_set", to_string(spec.seed_set)},
+                             {"evaluation_seed", spec.evaluation_seed},
+                             {"tuning_seed", spec.has_tuning_seed ? nlohmann::json(spec.tuning_seed) : nlohmann::json()},
                              {"trials", spec.trials},
                              {"trial_seeds", nlohmann::json::array()},
                              {"plugin_libraries", options.plugin_libraries},

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <map>
 #include <sstream>
+
+#include "saferpath/random.h"
 
 namespace saferpath::experiment {
 namespace {
@@ -61,6 +64,7 @@ std::vector<MethodSummary> summarize(const ExperimentSpec& spec, const std::vect
       paths.push_back(r.path_length);
       clearances.push_back(r.min_clearance);
       emergencies.push_back(r.emergency_activations);
+      ++s.outcomes[static_cast<std::size_t>(outcome_from_name(r.outcome))];
     }
     s.success_rate = s.trials ? static_cast<double>(s.successes) / s.trials : 0.0;
     s.success_ci = wilson_interval(s.successes, s.trials);
@@ -84,6 +88,28 @@ std::vector<MethodSummary> summarize(const ExperimentSpec& spec, const std::vect
     }
     out.push_back(s);
   }
+  // Paired against the first method: trial index -> its record.
+  if (out.size() > 1) {
+    std::map<int, const TrialRecord*> reference;
+    for (const TrialRecord& r : records)
+      if (r.method == out.front().method) reference[r.trial] = &r;
+    for (std::size_t i = 1; i < out.size(); ++i) {
+      MethodSummary& s = out[i];
+      int only_reference = 0, only_this = 0;
+      std::vector<double> differences;
+      for (const TrialRecord& r : records) {
+        if (r.method != s.method) continue;
+        const auto ref = reference.find(r.trial);
+        if (ref == reference.end()) continue;
+        only_reference += ref->second->success && !r.success ? 1 : 0;
+        only_this += r.success && !ref->second->success ? 1 : 0;
+        differences.push_back(static_cast<double>(r.collisions - ref->second->collisions));
+      }
+      s.paired = !differences.empty();
+      s.success_test = mcnemar_exact(only_reference, only_this);
+      s.collision_difference = bootstrap_mean_difference(differences, derive_seed(spec.seed, "bootstrap/" + s.method));
+    }
+  }
   return out;
 }
 
@@ -92,6 +118,9 @@ std::string summary_csv(const std::vector<MethodSummary>& summaries) {
   out << "method,label,trials,successes,success_rate,success_ci_low,success_ci_high,solvable,solvable_successes,"
          "collisions_mean,collisions_sd,"
          "time_mean,time_sd,path_mean,clearance_mean,clearance_min,emergency_mean";
+  for (std::size_t o = 0; o < kOutcomeCount; ++o) out << ",outcome_" << outcome_name(static_cast<Outcome>(o));
+  out << ",paired_trials,mcnemar_only_reference,mcnemar_only_method,mcnemar_p,collision_difference_mean,"
+         "collision_difference_ci_low,collision_difference_ci_high";
   for (std::size_t st = 0; st < kPipelineStageCount; ++st) {
     const char* n = to_string(static_cast<PipelineStage>(st));
     out << "," << n << "_p50_ms," << n << "_p99_ms";
@@ -104,6 +133,13 @@ std::string summary_csv(const std::vector<MethodSummary>& summaries) {
         << s.time_mean << "," << s.time_sd << "," << s.path_mean << "," << s.clearance_mean << "," << s.clearance_min
         << "," << s.emergency_mean;
     for (std::size_t st = 0; st < kPipelineStageCount; ++st) out << "," << s.p50_ms[st] << "," << s.p99_ms[st];
+    for (int n : s.outcomes) out << "," << n;
+    if (s.paired)
+      out << "," << s.collision_difference.pairs << "," << s.success_test.only_first << ","
+          << s.success_test.only_second << "," << s.success_test.p_value << "," << s.collision_difference.mean << ","
+          << s.collision_difference.low << "," << s.collision_difference.high;
+    else
+      out << ",,,,,,,";
     out << "\n";
   }
   return out.str();
@@ -113,22 +149,44 @@ std::string summary_markdown(const ExperimentSpec& spec, const std::vector<Metho
   std::ostringstream out;
   out << "## " << spec.name << "\n\n";
   if (!spec.description.empty()) out << spec.description << "\n\n";
-  out << "| Method | Trials | Success % [95% CI] | Success % of solvable | Collisions / trial | Time to "
+  out << "| Method | Trials | Success % [95% CI] | Success % of solvable | Collisions / trial | "
+      << "Success / collision / stuck / timeout | Time to "
       << (spec.success == SuccessRule::kReachGoal ? "goal" : "exit") << " (s) | Path (m) | Min clearance (m) | "
       << "Emergency activations | Refine p50 / p99 (ms) | Map p50 (ms) |\n";
-  out << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const MethodSummary& s : summaries) {
     const std::size_t refine = static_cast<std::size_t>(PipelineStage::kRefiner);
     const std::size_t map = static_cast<std::size_t>(PipelineStage::kMapper);
     out << "| " << s.label << " | " << s.trials << " | "
         << fmt("%.0f [%.0f, %.0f]", 100 * s.success_rate, 100 * s.success_ci.low, 100 * s.success_ci.high) << " | "
         << (s.solvable ? fmt("%.0f", 100.0 * s.solvable_successes / s.solvable) : std::string("–")) << " | "
-        << fmt("%.2f ± %.2f", s.collisions_mean, s.collisions_sd) << " | "
+        << fmt("%.2f ± %.2f", s.collisions_mean, s.collisions_sd) << " | " << s.outcomes[0] << " / "
+        << s.outcomes[1] << " / " << s.outcomes[2] << " / " << s.outcomes[3] << " | "
         << (s.successes ? fmt("%.1f ± %.1f", s.time_mean, s.time_sd) : std::string("–")) << " | "
         << fmt("%.1f", s.path_mean) << " | " << fmt("%.2f (min %.2f)", s.clearance_mean, s.clearance_min) << " | "
         << fmt("%.1f", s.emergency_mean) << " | " << fmt("%.2f / %.2f", s.p50_ms[refine], s.p99_ms[refine]) << " | "
         << fmt("%.2f", s.p50_ms[map]) << " |\n";
   }
+  bool any_paired = false;
+  for (const MethodSummary& s : summaries) any_paired = any_paired || s.paired;
+  if (any_paired) {
+    out << "\nPaired against " << summaries.front().label
+        << " (same trials): exact McNemar test on success (b = trials only it succeeded in, c = only this "
+           "method), and this method's collisions per trial minus its, mean with a seeded 95 % bootstrap "
+           "interval.\n\n";
+    out << "| Method | Pairs | b / c | McNemar p | Δ collisions / trial [95% CI] |\n|---|---|---|---|---|\n";
+    for (const MethodSummary& s : summaries) {
+      if (!s.paired) continue;
+      out << "| " << s.label << " | " << s.collision_difference.pairs << " | " << s.success_test.only_first << " / "
+          << s.success_test.only_second << " | "
+          << (s.success_test.p_value < 0.001 ? std::string("< 0.001") : fmt("%.3f", s.success_test.p_value)) << " | "
+          << fmt("%+.2f [%+.2f, %+.2f]", s.collision_difference.mean, s.collision_difference.low,
+                 s.collision_difference.high)
+          << " |\n";
+    }
+  }
+  out << "\nSeeds: " << to_string(spec.seed_set) << " (base " << spec.seed << ")"
+      << (spec.seed_set == SeedSet::kTuning ? " — tuning trials, not for reporting" : "") << ".\n";
   if (!summaries.empty())
     out << "\nSolvable: " << summaries.front().solvable << " of " << summaries.front().trials
         << " trials have a collision-free way to success for the robot (2 cm grid over the whole world, "

@@ -1,5 +1,6 @@
 #include "saferpath/experiment/trial.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -16,6 +17,37 @@ namespace saferpath::experiment {
 
 std::uint64_t trial_seed(std::uint64_t experiment_seed, int index) {
   return derive_seed(experiment_seed, "trial/" + std::to_string(index));
+}
+
+const char* outcome_name(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::kSuccess: return "success";
+    case Outcome::kCollision: return "collision";
+    case Outcome::kStuck: return "stuck";
+    case Outcome::kTimeout: return "timeout";
+  }
+  return "timeout";
+}
+
+Outcome outcome_from_name(const std::string& name) {
+  for (std::size_t i = 0; i < kOutcomeCount; ++i)
+    if (name == outcome_name(static_cast<Outcome>(i))) return static_cast<Outcome>(i);
+  throw std::invalid_argument("unknown trial outcome '" + name + "' (success, collision, stuck, timeout)");
+}
+
+Outcome classify_outcome(bool success, bool in_contact_at_end, double last_contact_start, double last_progress,
+                         double time, double stuck_time) {
+  if (success) return Outcome::kSuccess;
+  if (in_contact_at_end || (last_contact_start >= 0.0 && last_contact_start >= last_progress))
+    return Outcome::kCollision;
+  return time - last_progress >= stuck_time ? Outcome::kStuck : Outcome::kTimeout;
+}
+
+double distance_to_success(const ExperimentSpec& spec, Point2 p) {
+  if (spec.success == SuccessRule::kReachGoal) return std::max(0.0, norm(p - spec.goal) - spec.goal_tolerance);
+  if (!spec.region.contains(p)) return 0.0;
+  return std::min(std::min(p.x - spec.region.min.x, spec.region.max.x - p.x),
+                  std::min(p.y - spec.region.min.y, spec.region.max.y - p.y));
 }
 
 namespace {
@@ -85,8 +117,9 @@ TrialResult run_trial(const ExperimentSpec& spec, std::size_t method_index, int 
   r.method = method.name;
   r.trial = index;
   r.seed = seed;
-  r.outcome = "timeout";
   r.solvable = shared->solvable;
+  // Progress: a new closest approach to success by at least progress_distance.
+  double closest = distance_to_success(spec, spec.start.position());
   const double dt = options.physics_step;
   const long steps = static_cast<long>(std::ceil(spec.time_limit / dt));
   const double frame_period = 1.0 / spec.frame_rate, control_period = 1.0 / spec.control_rate;
@@ -96,9 +129,14 @@ TrialResult run_trial(const ExperimentSpec& spec, std::size_t method_index, int 
   for (long step = 0; step <= steps; ++step) {
     const double t = step * dt;
     const RobotState& state = robot.state();
+    const double remaining = distance_to_success(spec, state.pose.position());
+    if (remaining <= closest - spec.progress_distance) {
+      closest = remaining;
+      r.last_progress = t;
+    }
     if (succeeded(spec, state.pose.position())) {
       r.success = true;
-      r.outcome = spec.success == SuccessRule::kReachGoal ? "goal reached" : "left region";
+      r.last_progress = t;
       r.time = t;
       break;
     }
@@ -144,6 +182,9 @@ TrialResult run_trial(const ExperimentSpec& spec, std::size_t method_index, int 
   r.collisions = robot.collision_count();
   r.min_clearance = robot.min_clearance();
   for (const sim::CollisionEvent& e : robot.collisions()) r.collision_points.push_back(e.pose.position());
+  const double last_contact = robot.collisions().empty() ? -1.0 : robot.collisions().back().time;
+  r.outcome = outcome_name(
+      classify_outcome(r.success, robot.in_contact(), last_contact, r.last_progress, r.time, spec.stuck_time));
 
   TrialTimings& timings = result.timings;
   timings.method = method.name;

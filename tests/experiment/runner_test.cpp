@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "saferpath/config_error.h"
+#include "saferpath/experiment/paired_statistics.h"
 #include "saferpath/experiment/records.h"
 #include "saferpath/experiment/runner.h"
 #include "saferpath/experiment/trial.h"
@@ -157,13 +159,137 @@ TEST_F(Runner, SuccessRules) {
   const std::vector<TrialRecord> r = read_trial_records((dir_ / "leave" / "trials.jsonl").string());
   ASSERT_FALSE(r.empty());
   EXPECT_TRUE(r[0].success);
-  EXPECT_EQ(r[0].outcome, "left region");
+  EXPECT_EQ(r[0].outcome, "success");
   EXPECT_GT(r[0].final_pose.x, 2.0);
   EXPECT_LT(r[0].time, 20.0);
   // A goal out of reach within the time limit: timeout.
   const RunResult late = run(load({"trials=1", "time_limit=5"}), "late", 1);
   EXPECT_EQ(late.summaries[0].successes, 0);
-  EXPECT_EQ(read_trial_records((dir_ / "late" / "trials.jsonl").string())[0].outcome, "timeout");
+  const TrialRecord late_record = read_trial_records((dir_ / "late" / "trials.jsonl").string())[0];
+  EXPECT_EQ(late_record.outcome, "timeout");  // still moving towards the goal at the end
+  EXPECT_GT(late_record.last_progress, 4.0);
+  EXPECT_EQ(late.summaries[0].outcomes[static_cast<std::size_t>(Outcome::kTimeout)], 1);
+  // A goal behind a wall the robot cannot pass: the baseline drives into it and stays there
+  // (collision); with a goal tolerance it can never reach and no wall, the robot stops where
+  // its guidance ends and makes no more progress (stuck).
+  const RunResult blocked = run(load({"trials=1", "time_limit=60", "mission.stuck_time=10",
+                                      "scene.boxes=[{centre: [3.0, 0.0], size: [0.2, 3.0], layer: unseen}]",
+                                      "methods.saferpath=null"}),
+                                "blocked", 1);
+  const TrialRecord hit = read_trial_records((dir_ / "blocked" / "trials.jsonl").string())[0];
+  EXPECT_FALSE(hit.success);
+  EXPECT_GE(hit.collisions, 1);
+  EXPECT_EQ(hit.outcome, "collision");
+  EXPECT_EQ(blocked.summaries[0].outcomes[static_cast<std::size_t>(Outcome::kCollision)], 1);
+}
+
+TEST(TrialOutcome, ClassificationRule) {
+  // (success, in contact at end, last contact start, last progress, end time, stuck_time)
+  EXPECT_EQ(classify_outcome(true, true, 5.0, 9.0, 9.0, 10.0), Outcome::kSuccess);
+  EXPECT_EQ(classify_outcome(false, true, 5.0, 40.0, 60.0, 10.0), Outcome::kCollision);   // never left the contact
+  EXPECT_EQ(classify_outcome(false, false, 20.0, 20.0, 60.0, 10.0), Outcome::kCollision); // the contact ended progress
+  EXPECT_EQ(classify_outcome(false, false, 5.0, 20.0, 60.0, 10.0), Outcome::kStuck);      // progressed after it
+  EXPECT_EQ(classify_outcome(false, false, -1.0, 52.0, 60.0, 10.0), Outcome::kTimeout);   // still progressing
+  EXPECT_EQ(classify_outcome(false, false, -1.0, 50.0, 60.0, 10.0), Outcome::kStuck);     // exactly stuck_time
+  for (std::size_t i = 0; i < kOutcomeCount; ++i)
+    EXPECT_EQ(outcome_from_name(outcome_name(static_cast<Outcome>(i))), static_cast<Outcome>(i));
+  EXPECT_THROW(outcome_from_name("goal reached"), std::invalid_argument);
+}
+
+TEST(TrialOutcome, DistanceToSuccess) {
+  ExperimentSpec goal;
+  goal.success = SuccessRule::kReachGoal;
+  goal.goal = {3.0, 4.0};
+  goal.goal_tolerance = 1.0;
+  EXPECT_DOUBLE_EQ(distance_to_success(goal, {0.0, 0.0}), 4.0);
+  EXPECT_DOUBLE_EQ(distance_to_success(goal, {3.0, 4.5}), 0.0);
+  ExperimentSpec leave;
+  leave.success = SuccessRule::kLeaveRegion;
+  leave.region = {{-5.0, -2.0}, {5.0, 2.0}};
+  EXPECT_DOUBLE_EQ(distance_to_success(leave, {0.0, 0.0}), 2.0);
+  EXPECT_DOUBLE_EQ(distance_to_success(leave, {4.5, 0.0}), 0.5);
+  EXPECT_DOUBLE_EQ(distance_to_success(leave, {6.0, 0.0}), 0.0);
+}
+
+TEST(PairedStatistics, ExactMcNemarKnownValues) {
+  // p = min(1, 2 * sum_{i <= min(b, c)} C(b + c, i) / 2^(b + c)), computed by hand.
+  EXPECT_DOUBLE_EQ(mcnemar_exact(0, 0).p_value, 1.0);
+  EXPECT_NEAR(mcnemar_exact(0, 5).p_value, 2.0 / 32.0, 1e-15);
+  EXPECT_NEAR(mcnemar_exact(9, 1).p_value, 22.0 / 1024.0, 1e-15);
+  EXPECT_NEAR(mcnemar_exact(3, 12).p_value, 2.0 * (1 + 15 + 105 + 455) / 32768.0, 1e-14);
+  EXPECT_DOUBLE_EQ(mcnemar_exact(4, 4).p_value, 1.0);
+  EXPECT_EQ(mcnemar_exact(3, 12).only_first, 3);
+  EXPECT_EQ(mcnemar_exact(3, 12).only_second, 12);
+  // Large counts stay finite and symmetric: 0 of 300 discordant pairs for one side.
+  EXPECT_GT(mcnemar_exact(0, 300).p_value, 0.0);
+  EXPECT_LT(mcnemar_exact(0, 300).p_value, 1e-80);
+  EXPECT_DOUBLE_EQ(mcnemar_exact(7, 20).p_value, mcnemar_exact(20, 7).p_value);
+  EXPECT_THROW(mcnemar_exact(-1, 2), std::invalid_argument);
+}
+
+TEST(PairedStatistics, BootstrapIntervalOfTheMeanDifference) {
+  // Constant differences: every resample has the same mean.
+  const PairedDifference constant = bootstrap_mean_difference(std::vector<double>(20, -1.0), 1);
+  EXPECT_EQ(constant.pairs, 20);
+  EXPECT_DOUBLE_EQ(constant.mean, -1.0);
+  EXPECT_DOUBLE_EQ(constant.low, -1.0);
+  EXPECT_DOUBLE_EQ(constant.high, -1.0);
+  // Half the pairs differ by 1, half by 0: mean 0.5; the resampled mean is Binomial(n, 1/2) / n,
+  // so the 95 % interval is close to 0.5 +- 1.96 * sqrt(0.25 / n) = [0.36, 0.64] for n = 50.
+  std::vector<double> half(50, 0.0);
+  for (std::size_t i = 0; i < 25; ++i) half[i] = 1.0;
+  const PairedDifference d = bootstrap_mean_difference(half, 7);
+  EXPECT_DOUBLE_EQ(d.mean, 0.5);
+  EXPECT_NEAR(d.low, 0.36, 0.03);
+  EXPECT_NEAR(d.high, 0.64, 0.03);
+  // Seeded: the same interval again, another seed another (close) one.
+  const PairedDifference again = bootstrap_mean_difference(half, 7), other = bootstrap_mean_difference(half, 8);
+  EXPECT_EQ(again.low, d.low);
+  EXPECT_EQ(again.high, d.high);
+  EXPECT_NEAR(other.low, d.low, 0.05);
+  EXPECT_EQ(bootstrap_mean_difference({}, 1).pairs, 0);
+}
+
+TEST_F(Runner, SummaryPairsEveryMethodWithTheFirst) {
+  const RunResult r = run(load({"trials=2"}), "paired", 1);
+  ASSERT_EQ(r.summaries.size(), 2u);
+  EXPECT_FALSE(r.summaries[0].paired);
+  ASSERT_TRUE(r.summaries[1].paired);
+  EXPECT_EQ(r.summaries[1].collision_difference.pairs, 2);
+  const std::vector<TrialRecord> records = read_trial_records((dir_ / "paired" / "trials.jsonl").string());
+  int only_first = 0, only_second = 0, difference = 0;
+  for (const TrialRecord& a : records)
+    for (const TrialRecord& b : records)
+      if (a.trial == b.trial && a.method == "baseline" && b.method == "saferpath") {
+        only_first += a.success && !b.success;
+        only_second += b.success && !a.success;
+        difference += b.collisions - a.collisions;
+      }
+  EXPECT_EQ(r.summaries[1].success_test.only_first, only_first);
+  EXPECT_EQ(r.summaries[1].success_test.only_second, only_second);
+  EXPECT_DOUBLE_EQ(r.summaries[1].collision_difference.mean, difference / 2.0);
+  const std::string md = read(dir_ / "paired" / "summary.md");
+  EXPECT_NE(md.find("McNemar"), std::string::npos);
+  EXPECT_NE(md.find("Seeds: evaluation (base 7)"), std::string::npos);
+  int outcomes = 0;
+  for (int n : r.summaries[1].outcomes) outcomes += n;
+  EXPECT_EQ(outcomes, 2);
+}
+
+TEST_F(Runner, TuningSeedsAreAnotherTrialSetAndNeverResumeAsEvaluation) {
+  const std::string file = std::string(SAFERPATH_SOURCE_DIR) + "/configs/experiments/smoke_corridor.yaml";
+  const ExperimentDocument evaluation = load_experiment(file, {"trials=1"}, registry_);
+  const ExperimentDocument tuning = load_experiment(file, {"trials=1"}, registry_, SeedSet::kTuning);
+  EXPECT_EQ(evaluation.spec.seed, evaluation.spec.evaluation_seed);
+  EXPECT_EQ(tuning.spec.seed, tuning.spec.tuning_seed);
+  EXPECT_NE(tuning.spec.seed, evaluation.spec.seed);
+  EXPECT_NE(trial_seed(tuning.spec.seed, 0), trial_seed(evaluation.spec.seed, 0));
+  run(tuning, "t", 1);
+  EXPECT_NE(read(dir_ / "t" / "summary.md").find("Seeds: tuning"), std::string::npos);
+  EXPECT_THROW(run(evaluation, "t", 1, {}, true), std::runtime_error);  // resume into the tuning folder
+  // Equal seeds, or tuning without a tuning seed, are refused.
+  EXPECT_THROW(load_experiment(file, {"tuning_seed=7", "seed=7"}, registry_), ConfigError);
+  EXPECT_THROW(load_experiment(file, {"tuning_seed=null"}, registry_, SeedSet::kTuning), ConfigError);
 }
 
 TEST(Summary, WilsonIntervalKnownValues) {
@@ -185,12 +311,14 @@ TEST(Records, RoundTripAndPartialLines) {
   r.trial = 3;
   r.seed = 18446744073709551615ULL;
   r.success = true;
-  r.outcome = "goal reached";
+  r.outcome = "success";
+  r.last_progress = 11.0;
   r.time = 12.5;
   r.path = {{0, 0}, {1, 0.5}};
   const TrialRecord back = trial_record_from_json(to_json_line(r));
   EXPECT_EQ(back.seed, r.seed);
   EXPECT_EQ(back.outcome, r.outcome);
+  EXPECT_EQ(back.last_progress, 11.0);
   ASSERT_EQ(back.path.size(), 2u);
   EXPECT_DOUBLE_EQ(back.path[1].y, 0.5);
   EXPECT_THROW(trial_record_from_json("{\"method\": 3}"), std::runtime_error);

@@ -92,15 +92,33 @@ TEST_F(MpSves, HalfPlaneObstacleGivesTheNearestFeasibleScaling) {
 }
 
 TEST_F(MpSves, SafetyRewardTradesClosenessForClearance) {
-  // The paper's objective with the official weights (lambda_s = 50) rewards low scores: the
-  // result is feasible and keeps more clearance than the nearest feasible scaling.
+  // The paper's objective with the official weights (lambda_s = 50) rewards low scores. Against
+  // the nearest feasible scaling (the lowest tracking cost that passes the dense check, by brute
+  // force over W) the answer gives up closeness for clearance: a higher tracking cost and a
+  // lower (safer) worst tube score.
   const test::HalfPlaneField field(-0.5, 0.5);
+  const Trajectory guidance = curving_right();
+  double nearest_cost = 1e18;
+  Trajectory nearest;
+  for (double wx = 0.5; wx <= 1.5; wx += 0.01)
+    for (double wy = 0.0; wy <= 0.3; wy += 0.002) {
+      Trajectory t;
+      const double c = tracking_cost(guidance, wx, wy, &t);
+      if (c < nearest_cost && check_tube(t, field, 0.3, -0.08).safe) {
+        nearest_cost = c;
+        nearest = t;
+      }
+    }
+  ASSERT_LT(nearest_cost, 1e17);
   auto r = make("{plugin: mp_sves}");
-  const Refinement out = run(*r, curving_right(), field);
-  ASSERT_TRUE(out.feasible);
-  EXPECT_TRUE(check_tube(out.trajectory, field, 0.3, -0.08).safe);
-  EXPECT_LT(out.parameters[1], 0.16);
-  EXPECT_GT(check_tube(out.trajectory, field, 0.3, -0.08).max_score, -1.0);
+  const Refinement out = run(*r, guidance, field);
+  ASSERT_TRUE(out.feasible) << out.brief_report();
+  const TubeCheck chosen = check_tube(out.trajectory, field, 0.3, -0.08);
+  EXPECT_TRUE(chosen.safe);
+  const double chosen_cost = tracking_cost(guidance, out.parameters[0], out.parameters[1]);
+  EXPECT_GT(chosen_cost, 1.05 * nearest_cost) << out.brief_report();  // less close
+  const double nearest_worst = check_tube(nearest, field, 0.3, -0.08).max_score;
+  EXPECT_LT(chosen.max_score, nearest_worst - 0.05) << "nearest " << nearest_worst;  // more clearance
 }
 
 TEST_F(MpSves, CorridorKeepsTheTubeInside) {
@@ -152,21 +170,29 @@ TEST_F(MpSves, SameSeedSameResultDifferentSeedDifferentSamples) {
 }
 
 TEST_F(MpSves, WarmStartBeginsAtThePreviousSolution) {
+  // A search too small to find the half plane's feasible scalings reliably (one particle, two
+  // samples, one iteration; wide samples so that it does now and then). Once the warm refiner
+  // has found one, every later frame on the same field starts from it: its mean is evaluated
+  // first, so every frame is feasible and the cost never rises. The cold refiner, always
+  // starting from the infeasible W = I, fails on most frames.
   const test::HalfPlaneField field(-0.5, 0.5);
-  auto cold = make("{plugin: mp_sves, warm_start: false, iterations: 1, samples: 2, particles: 1}");
-  auto warm = make("{plugin: mp_sves, warm_start: true, iterations: 1, samples: 2, particles: 1}");
-  auto full = make("{plugin: mp_sves}");
-  const Refinement solved = run(*full, curving_right(), field);
-  ASSERT_TRUE(solved.feasible);
-  // With almost no search, only a warm start from a good solution finds a feasible one.
+  const char* settings = "particles: 1, samples: 2, iterations: 1, initial_std: 0.6";
+  auto cold = make(std::string("{plugin: mp_sves, warm_start: false, ") + settings + "}");
+  auto warm = make(std::string("{plugin: mp_sves, warm_start: true, ") + settings + "}");
+  ASSERT_FALSE(check_tube(curving_right(), field, 0.3, -0.08).safe);  // W = I is not feasible
   Refinement w = run(*warm, curving_right(), field);
-  for (int i = 0; i < 30 && !w.feasible; ++i) w = run(*warm, curving_right(), field);
-  const Refinement c = run(*cold, curving_right(), field);
-  EXPECT_FALSE(c.feasible);
-  if (w.feasible) {
-    const Refinement again = run(*warm, curving_right(), field);
-    EXPECT_TRUE(again.feasible);  // the warm start itself (evaluated as the mean) is feasible
+  int frames = 1;
+  for (; frames < 200 && !w.feasible; ++frames) w = run(*warm, curving_right(), field);
+  ASSERT_TRUE(w.feasible) << "the small search found nothing in 200 frames";
+  int cold_feasible = 0;
+  for (int i = 0; i < 20; ++i) {
+    const Refinement next = run(*warm, curving_right(), field);
+    ASSERT_TRUE(next.feasible) << "frame " << i << " after the first feasible one";
+    EXPECT_LE(next.cost, w.cost + 1e-12);
+    w = next;
+    cold_feasible += run(*cold, curving_right(), field).feasible ? 1 : 0;
   }
+  EXPECT_LT(cold_feasible, 10);
 }
 
 TEST_F(MpSves, RejectsBoundsWithoutIdentity) {
@@ -305,33 +331,97 @@ TEST(SvesOptimizer, CovarianceRepairKeepsItPositiveDefiniteAndBounded) {
 }
 
 TEST(SvesOptimizer, RepulsionPushesMeansApart) {
-  // A bowl with its minimum at (1, 1): without repulsion every particle collapses onto it;
-  // with it the means stay spread.
-  const auto bowl = [](const Eigen::Vector2d& w) {
-    return refiner::SvesEvaluation{100.0 * (w - Eigen::Vector2d(1, 1)).squaredNorm(), true};
-  };
-  const auto spread = [&](double gamma) {
+  // A flat objective: the cost-driven steps are the samples' noise only. The same random stream
+  // (same seed) with and without repulsion: with it the means end farther apart.
+  const auto flat = [](const Eigen::Vector2d&) { return refiner::SvesEvaluation{1.0, true}; };
+  const auto mean_distance = [&](double gamma) {
     SvesSettings s;
     s.particles = 4;
     s.kernel_weight = gamma;
     s.bandwidth = 0.2;
     s.iterations = 30;
     SvesOptimizer opt(s, 11);
-    const auto r = opt.minimize(bowl, {1, 1});
-    double closest = 1e9;
+    const auto r = opt.minimize(flat, {1, 1});
+    double sum = 0.0;
     for (std::size_t p = 0; p < r.particles.size(); ++p)
-      for (std::size_t q = p + 1; q < r.particles.size(); ++q)
-        closest = std::min(closest, (r.particles[p].mean - r.particles[q].mean).norm());
-    return closest;
+      for (std::size_t q = p + 1; q < r.particles.size(); ++q) sum += (r.particles[p].mean - r.particles[q].mean).norm();
+    return sum / 6.0;
   };
-  const double without = spread(0.0), with = spread(0.05);
-  EXPECT_LT(without, 0.05);
-  EXPECT_GT(with, 2.0 * without);
-  EXPECT_GT(with, 0.05);
+  EXPECT_GT(mean_distance(1.0), mean_distance(0.0) + 0.1);
   // The repulsion direction: away from the other particle.
   std::vector<SvesParticle> two{{{0, 0}, Eigen::Matrix2d::Identity()}, {{1, 0}, Eigen::Matrix2d::Identity()}};
   EXPECT_LT(SvesOptimizer::repulsion(two, 0, 1.0).x(), 0.0);
   EXPECT_GT(SvesOptimizer::repulsion(two, 1, 1.0).x(), 0.0);
+}
+
+TEST(SvesOptimizer, RepulsionIsSvgdsAverageOverTheParticles) {
+  // g_p = (1/P) sum_q (mu_p - mu_q) / sigma^2 exp(-|mu_p - mu_q|^2 / (2 sigma^2)), by hand:
+  // two particles 1 apart, sigma = 1: g_0 = -(1/2) e^{-1/2}.
+  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+  std::vector<SvesParticle> two{{{0, 0}, I}, {{1, 0}, I}};
+  EXPECT_NEAR(SvesOptimizer::repulsion(two, 0, 1.0).x(), -0.5 * std::exp(-0.5), 1e-15);
+  EXPECT_NEAR(SvesOptimizer::repulsion(two, 0, 1.0).y(), 0.0, 1e-15);
+  // Four particles on a unit square, sigma = 0.5: from the corner (0, 0), the neighbours at
+  // (1, 0) and (0, 1) (distance 1) and the far corner (1, 1) (distance sqrt 2).
+  std::vector<SvesParticle> square{{{0, 0}, I}, {{1, 0}, I}, {{0, 1}, I}, {{1, 1}, I}};
+  const double near = 1.0 / 0.25 * std::exp(-1.0 / 0.5), far = 1.0 / 0.25 * std::exp(-2.0 / 0.5);
+  const Eigen::Vector2d g = SvesOptimizer::repulsion(square, 0, 0.5);
+  EXPECT_NEAR(g.x(), -(near + far) / 4.0, 1e-15);
+  EXPECT_NEAR(g.y(), -(near + far) / 4.0, 1e-15);
+  // The median bandwidth: sigma^2 = median d^2 / (2 ln(P + 1)); the square's six d^2 are
+  // 1, 1, 1, 1, 2, 2 (the upper median of an even count is 1).
+  EXPECT_NEAR(SvesOptimizer::median_bandwidth(square), std::sqrt(1.0 / (2.0 * std::log(5.0))), 1e-15);
+}
+
+// Pairwise distances of the final means, and their distance to the box bounds.
+struct Spread {
+  double closest_pair = 1e9, closest_to_bound = 1e9;
+};
+Spread spread_of(const refiner::SvesResult& r, const SvesSettings& s) {
+  Spread out;
+  for (std::size_t p = 0; p < r.particles.size(); ++p) {
+    const Eigen::Vector2d& m = r.particles[p].mean;
+    out.closest_to_bound = std::min({out.closest_to_bound, (m - s.lower).minCoeff(), (s.upper - m).minCoeff()});
+    for (std::size_t q = p + 1; q < r.particles.size(); ++q)
+      out.closest_pair = std::min(out.closest_pair, (m - r.particles[q].mean).norm());
+  }
+  return out;
+}
+
+TEST(SvesOptimizer, DefaultRepulsionKeepsParticlesSpreadInsideTheBoundsOnAFlatObjective) {
+  // The defaults (gamma = 0.2, eta = 0.7, the median bandwidth) and the refiner's scaling bounds.
+  // A flat objective gives the cost-driven step nothing, so only the repulsion moves the
+  // means: they must stay apart, and the push must fade with distance instead of driving them
+  // to the bounds.
+  SvesSettings s;
+  s.lower = {0.2, -3.0};  // the refiner's default scale_bounds
+  s.upper = {3.0, 3.0};
+  const auto flat = [](const Eigen::Vector2d&) { return refiner::SvesEvaluation{1.0, true}; };
+  for (int iterations : {10, 30}) {
+    s.iterations = iterations;
+    SvesOptimizer opt(s, 3);
+    const Spread spread = spread_of(opt.minimize(flat, {1, 1}), s);
+    EXPECT_GT(spread.closest_pair, 0.2) << iterations << " iterations";
+    EXPECT_GT(spread.closest_to_bound, 0.05) << iterations << " iterations";
+  }
+}
+
+TEST(SvesOptimizer, DefaultRepulsionStillConvergesOnAQuadraticBowl) {
+  // A bowl with its minimum at (0.8, 0.4) inside the bounds, started at W = I: with the default
+  // repulsion every particle's mean ends near the minimum, and the best sample nearer still.
+  SvesSettings s;
+  s.lower = {0.2, -3.0};  // the refiner's default scale_bounds
+  s.upper = {3.0, 3.0};
+  s.iterations = 20;
+  const Eigen::Vector2d minimum(0.8, 0.4);
+  const auto bowl = [&](const Eigen::Vector2d& w) {
+    return refiner::SvesEvaluation{100.0 * (w - minimum).squaredNorm(), true};
+  };
+  SvesOptimizer opt(s, 5);
+  const refiner::SvesResult r = opt.minimize(bowl, {1, 1});
+  EXPECT_LT((r.best - minimum).norm(), 0.03);
+  for (const SvesParticle& p : r.particles) EXPECT_LT((p.mean - minimum).norm(), 0.15) << p.mean.transpose();
+  EXPECT_GT(spread_of(r, s).closest_to_bound, 0.1);
 }
 
 }  // namespace

@@ -8,7 +8,8 @@
 name: ablation
 description: "Ablation on the narrow corridors: SaferPath without TSM, without MP-SVES (Ipopt), without the Emergency Indicator."
 guidance_note: "`route` — OMPL RRT* on the prior layer; surrogate guidance, not GNM/ViNT/NoMaD."
-seed: 401
+seed: 14017         # evaluation trials: every reported table; no tuning ever ran on them
+tuning_seed: 401     # tuning trials: tube width, camera pitch and fixed_scale were chosen on these
 trials: 50
 time_limit: 120
 robot: {extends: ../../robots/turtlebot3_pitched.yaml}

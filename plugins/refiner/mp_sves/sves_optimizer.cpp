@@ -59,11 +59,12 @@ Eigen::Vector2d SvesOptimizer::repulsion(const std::vector<SvesParticle>& partic
   Eigen::Vector2d g = Eigen::Vector2d::Zero();
   const double s2 = sigma * sigma;
   for (std::size_t q = 0; q < particles.size(); ++q) {
-    if (q == p) continue;
+    if (q == p) continue;  // its own term is zero: the kernel's gradient vanishes at d = 0
     const Eigen::Vector2d d = particles[p].mean - particles[q].mean;
     g += d / s2 * std::exp(-d.squaredNorm() / (2.0 * s2));
   }
-  return g;
+  // SVGD's average over the P particles (q = p included), so the push does not grow with P.
+  return g / static_cast<double>(particles.size());
 }
 
 Eigen::Matrix2d SvesOptimizer::repair_covariance(const Eigen::Matrix2d& c) const {
@@ -168,8 +169,11 @@ SvesResult SvesOptimizer::minimize_batch(const BatchObjective& objective, const 
     // the result does not depend on the order particles are processed in.
     const double sigma = s.bandwidth > 0 ? s.bandwidth : median_bandwidth(result.particles);
     std::vector<Eigen::Vector2d> push(P, Eigen::Vector2d::Zero());
+    // Preconditioned by the particle's covariance, as its cost-driven step is (the weighted
+    // sample mean estimates C_p times the gradient of the smoothed log-target), so both are in
+    // units of W and the push fades as the particle's search distribution contracts.
     if (s.kernel_weight != 0.0 && P > 1)
-      for (std::size_t p = 0; p < P; ++p) push[p] = repulsion(result.particles, p, sigma);
+      for (std::size_t p = 0; p < P; ++p) push[p] = result.particles[p].covariance * repulsion(result.particles, p, sigma);
     for (std::size_t p = 0; p < P; ++p)
       update(result.particles[p], &batch[p * m], softmax_weights(costs[p], temperature_for(costs[p])), push[p]);
     ++result.iterations;

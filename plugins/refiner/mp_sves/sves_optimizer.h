@@ -5,10 +5,14 @@
 // P particles, each a Gaussian search distribution N(mu_p, C_p = L_p L_p^T). Per iteration and
 // particle: m samples W = mu + L eps (eps ~ N(0, I)), clamped to the box bounds; costs J;
 // softmax weights w_i = exp(-(J_i - min J) / lambda) / sum (shifted: never overflows, never NaN);
-//   mu_p += eta * (sum_i w_i (W_i - mu_p) + gamma * g_p)
+//   mu_p += eta * (sum_i w_i (W_i - mu_p) + gamma * C_p g_p)
 //   C_p  += eta * sum_i (w_i - 1/m) (W_i - mu_p)(W_i - mu_p)^T     (rank-mu update with baseline)
-// with the Stein repulsion g_p = sum_{q != p} (mu_p - mu_q) / sigma^2 * k(mu_p, mu_q), the RBF
-// kernel k = exp(-|mu_p - mu_q|^2 / (2 sigma^2)); C_p is then made symmetric positive definite
+// with the Stein repulsion g_p = (1/P) sum_q (mu_p - mu_q) / sigma^2 * k(mu_p, mu_q) (SVGD's
+// average over the particles), the RBF kernel k = exp(-|mu_p - mu_q|^2 / (2 sigma^2)) and, by
+// default, SVGD's median bandwidth. The repulsion is preconditioned by C_p as the cost-driven
+// step is (sum_i w_i (W_i - mu_p) estimates C_p times the gradient of the smoothed log-target),
+// so the two are in the same units and the push fades as the search contracts; C_p is then
+// made symmetric positive definite
 // with its eigenvalues clamped to [min_variance, max_variance]. The best feasible sample
 // (over the last iteration, or over all) is the answer.
 
@@ -98,12 +102,13 @@ class SvesOptimizer {
   static std::vector<double> softmax_weights(const std::vector<double>& costs, double lambda);
   // The temperature the settings give for these costs.
   double temperature_for(const std::vector<double>& costs) const;
-  // The repulsion g_p of particle `p` from the other means, with bandwidth `sigma`.
+  // The repulsion g_p of particle `p` from the other means, with bandwidth `sigma`, averaged
+  // over the P particles as SVGD's update is.
   static Eigen::Vector2d repulsion(const std::vector<SvesParticle>& particles, std::size_t p, double sigma);
   // The median-heuristic bandwidth of the particle means (sigma^2 = median d^2 / (2 ln(P+1))).
   static double median_bandwidth(const std::vector<SvesParticle>& particles);
   // One mean and covariance update of `particle` from samples W_i (samples[0, weights.size()))
-  // with weights w_i.
+  // with weights w_i; `repulsion` is the preconditioned push C_p g_p.
   void update(SvesParticle& particle, const Eigen::Vector2d* samples, const std::vector<double>& weights,
               const Eigen::Vector2d& repulsion) const;
   // Symmetrises C and clamps its eigenvalues to [min_variance, max_variance].

@@ -20,6 +20,13 @@ enum class SuccessRule {
   kLeaveRegion,  // the robot's centre outside `region` (exploration: leave the obstacle field)
 };
 
+// Which of an experiment's two seed bases a run draws its trials from. Parameters are tuned on
+// the tuning trials; reported tables come from the evaluation trials, which no tuning saw.
+enum class SeedSet { kEvaluation, kTuning };
+
+// "evaluation" or "tuning".
+const char* to_string(SeedSet set);
+
 struct MethodSpec {
   std::string name;          // key in `methods:`
   std::string label;         // shown in tables (defaults to the name)
@@ -39,7 +46,11 @@ struct FrameOutputs {
 struct ExperimentSpec {
   std::string name;
   std::string description;
-  std::uint64_t seed = 0;
+  std::uint64_t seed = 0;       // the seed base of this run: evaluation_seed or tuning_seed
+  SeedSet seed_set = SeedSet::kEvaluation;
+  std::uint64_t evaluation_seed = 0;
+  std::uint64_t tuning_seed = 0;
+  bool has_tuning_seed = false;
   int trials = 1;
   double time_limit = 60.0;     // seconds of simulated time per trial
   double frame_rate = 2.0;      // camera frames per second (the official RATE)
@@ -51,6 +62,8 @@ struct ExperimentSpec {
   double goal_tolerance = 0.3;
   SuccessRule success = SuccessRule::kReachGoal;
   Bounds2 region;               // kLeaveRegion
+  double stuck_time = 20.0;     // a failed trial with no progress for this long at its end is `stuck`
+  double progress_distance = 0.1;  // metres closer to success than ever before counts as progress
   RobotDescription robot;
   Parameters scene;             // validated world section (sim::world_schema())
   std::vector<MethodSpec> methods;
@@ -72,8 +85,9 @@ struct ExperimentDocument {
 };
 
 // Loads `path`, applies `overrides`, loads the plugins of its search path into `registry`, and
-// validates everything (scene, robot, every method's pipeline). Throws ConfigError.
+// validates everything (scene, robot, every method's pipeline). `seeds` picks the seed base
+// (kTuning needs the file's `tuning_seed`). Throws ConfigError.
 ExperimentDocument load_experiment(const std::string& path, const std::vector<std::string>& overrides,
-                                   PluginRegistry& registry);
+                                   PluginRegistry& registry, SeedSet seeds = SeedSet::kEvaluation);
 
 }  // namespace saferpath::experiment

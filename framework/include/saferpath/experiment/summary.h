@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "saferpath/experiment/paired_statistics.h"
 #include "saferpath/experiment/trial.h"
 
 namespace saferpath::experiment {
@@ -29,17 +30,27 @@ struct MethodSummary {
   double clearance_mean = 0.0, clearance_min = 0.0;
   double emergency_mean = 0.0;
   std::array<double, kPipelineStageCount> p50_ms{}, p99_ms{};  // median of trial p50s, max of trial p99s
+  std::array<int, kOutcomeCount> outcomes{};  // trials per Outcome (success, collision, stuck, timeout)
+  // Against the experiment's first method, over the trials both have (none for the first method
+  // itself): McNemar on success (only_first = the reference's wins), and the mean paired
+  // difference of collisions per trial (this method minus the reference) with a seeded 95 %
+  // bootstrap interval (derive_seed(seed, "bootstrap/<method>"), 10 000 resamples).
+  bool paired = false;
+  McNemarResult success_test;
+  PairedDifference collision_difference;
 };
 
-// Statistics per method, in the experiment's method order. Records of other methods are ignored.
+// Statistics per method, in the experiment's method order. Records of other methods are ignored;
+// a record whose outcome is not an Outcome name throws std::invalid_argument.
 std::vector<MethodSummary> summarize(const ExperimentSpec& spec, const std::vector<TrialRecord>& records,
                                      const std::vector<TrialTimings>& timings);
 
 std::string summary_csv(const std::vector<MethodSummary>& summaries);
 
 // A table shaped like the paper's: method, success % [95 % CI], success % of the solvable
-// trials, collisions/trial, time, path, clearance, emergency activations, compute; with the
-// number of solvable trials and the guidance note under it.
+// trials, collisions/trial, outcomes, time, path, clearance, emergency activations, compute;
+// then the paired comparison of every method with the first; with the seed set, the number
+// of solvable trials and the guidance note under it.
 std::string summary_markdown(const ExperimentSpec& spec, const std::vector<MethodSummary>& summaries);
 
 }  // namespace saferpath::experiment

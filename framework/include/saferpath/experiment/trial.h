@@ -25,8 +25,9 @@ struct TrialRecord {
   std::uint64_t seed = 0;            // the trial seed (world and plugins)
   bool success = false;
   bool solvable = true;              // a collision-free way to success exists (sim::reachable, 2 cm grid)
-  std::string outcome;               // "goal reached", "left region", "timeout", "failed: ..."
+  std::string outcome;               // outcome_name(): "success", "collision", "stuck" or "timeout"
   double time = 0.0;                 // simulated seconds until success, or the time limit
+  double last_progress = 0.0;        // simulated time of the last progress towards success (seconds)
   double path_length = 0.0;          // metres
   int collisions = 0;                // contact episodes
   double min_clearance = 0.0;        // metres (footprint to the nearest obstacle)
@@ -50,6 +51,30 @@ struct TrialResult {
   TrialRecord record;
   TrialTimings timings;
 };
+
+// How a trial ended, judged at its end (time limit or success); the categories are exclusive.
+enum class Outcome {
+  kSuccess,    // the success rule held
+  kCollision,  // failed, and the robot is in contact at the end or a contact began since its last progress
+  kStuck,      // failed, no contact since its last progress, and no progress for the last stuck_time seconds
+  kTimeout,    // failed while still making progress within the last stuck_time seconds
+};
+constexpr std::size_t kOutcomeCount = 4;
+
+// "success", "collision", "stuck", "timeout".
+const char* outcome_name(Outcome outcome);
+
+// The Outcome named `name` (outcome_name()); throws std::invalid_argument for any other text.
+Outcome outcome_from_name(const std::string& name);
+
+// The rule above: `time` the trial's end, `last_progress` the time of its last progress,
+// `last_contact_start` the start of its latest contact episode (negative: none).
+Outcome classify_outcome(bool success, bool in_contact_at_end, double last_contact_start, double last_progress,
+                         double time, double stuck_time);
+
+// How far `p` is from success under the experiment's rule (metres; 0 once it holds): the
+// distance to the goal's tolerance disc, or to the nearest edge of the region to leave.
+double distance_to_success(const ExperimentSpec& spec, Point2 p);
 
 // The seed of trial `index` of an experiment with seed `experiment_seed`.
 std::uint64_t trial_seed(std::uint64_t experiment_seed, int index);
