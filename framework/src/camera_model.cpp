@@ -89,6 +89,13 @@ std::optional<Point2> CameraModel::backproject(Pixel pixel) const {
   return Point2{mount_.x_offset + t * dx, mount_.y_offset + t * dy};
 }
 
+double CameraModel::nearest_visible_floor() const {
+  double nearest = 0.0;
+  for (int u = 0; u < width(); ++u)
+    if (const auto g = backproject({static_cast<double>(u), height() - 1.0})) nearest = std::max(nearest, g->x);
+  return nearest;
+}
+
 bool CameraModel::is_visible(Point2 ground) const {
   const auto [X, Y, Z] = robot_to_camera(ground.x, ground.y, 0.0);
   if (!(Z > kMinDepth)) return false;

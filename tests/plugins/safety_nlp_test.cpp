@@ -46,6 +46,7 @@ TEST(SafetyNlp, ExactDerivativesMatchCentralFiniteDifferences) {
   settings.tube.width = 0.3;
   settings.tube.lateral_points = 3;
   settings.tube.interpolation = 2;
+  settings.min_forward = 1.0;  // the forward-reach row too
   const std::size_t n = 2 * (reference.size() - 1);
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> v(0.05, 0.3), w(-0.8, 0.8);

@@ -270,7 +270,8 @@ TEST(TsmScoreField, EveryInstructionSetGivesThePortableScoresBitForBit) {
   if (simd::cpu_has_avx2()) kernels.push_back({"avx2", &score_avx2});
   if (simd::cpu_has_avx512f()) kernels.push_back({"avx512", &score_avx512});
   if (kernels.empty()) GTEST_SKIP() << "no vector instruction set on this CPU";
-  for (const ViewPolicy& policy : {ViewPolicy{}, ViewPolicy{0.3, false, 0.0}, ViewPolicy{1.0, true, 0.2}}) {
+  for (const ViewPolicy& policy :
+       {ViewPolicy{}, ViewPolicy{0.3, false, 0.0}, ViewPolicy{1.0, true, 0.2}, ViewPolicy{0.3, false, 0.0, std::optional<double>(-0.5)}}) {
     const TsmScoreField field(img, cam, policy, "test");
     std::vector<double> portable(points.size());
     score_portable(field.look_up(), &points[0].x, points.size(), portable.data());
@@ -330,6 +331,33 @@ TEST(TsmScoreField, FloorUnderTheRobotFollowsTheNearFloorRuleOnlyWithinItsFootpr
   }
   // Farther back than the footprint: out of view either way.
   EXPECT_DOUBLE_EQ(with.score({-0.16, 0.0}), 1.0);
+}
+
+TEST(TsmScoreField, BlindZonePolicyScoresOnlyTheFloorBelowTheImage) {
+  // The official TurtleBot3 camera, level, 0.5 m high: the bottom row's centre sees the floor
+  // 0.5 / tan(atan(47.5 / 91.1)) = 0.9589 m ahead (its far end, the corners, 0.9796 m).
+  CameraModel::Intrinsics k{51.3, 91.1, 48.3, 48.5, {}, 96, 96};
+  const CameraModel cam(k, CameraModel::Mount{0.5, 0.0, 0.0, 0.0});
+  EXPECT_NEAR(cam.nearest_visible_floor(), 0.9796, 1e-3);
+  cv::Mat img(96, 96, CV_32FC1, cv::Scalar(0.2f));
+  ViewPolicy occupied{-1.0, false};
+  occupied.below_view_value = 1.0;
+  ViewPolicy free_blind{1.0, false};
+  free_blind.below_view_value = -1.0;
+  const TsmScoreField a(img, cam, occupied, "blind occupied"), b(img, cam, free_blind, "blind free");
+  const Point2 blind{0.5, 0.0}, behind{-2.0, 0.0}, beside{2.0, 10.0}, seen{2.0, 0.0};
+  EXPECT_DOUBLE_EQ(a.score(blind), 1.0);
+  EXPECT_DOUBLE_EQ(b.score(blind), -1.0);
+  EXPECT_DOUBLE_EQ(a.score(behind), -1.0);  // not below the image: out_of_view's value
+  EXPECT_DOUBLE_EQ(b.score(beside), 1.0);
+  EXPECT_NEAR(a.score(seen), 0.2, 1e-6);
+  for (const Point2 p : {blind, behind, beside, seen}) {
+    double batch = 0;
+    a.score(&p, 1, &batch);
+    EXPECT_EQ(batch, a.score(p));  // the batch look-up applies the same policy
+  }
+  // Unset: the blind zone follows out_of_view_value.
+  EXPECT_DOUBLE_EQ(TsmScoreField(img, cam, ViewPolicy{0.4, false}, "x").score(blind), 0.4);
 }
 
 TEST(TsmScoreField, OutOfViewPolicyAndNonFinitePoints) {

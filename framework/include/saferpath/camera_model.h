@@ -86,6 +86,12 @@ class CameraModel {
   // image, so that strong distortion cannot fold far-away points back into the frame.
   bool is_visible(Point2 ground) const;
 
+  // The camera's blind zone in front of the robot: the nearest floor distance (robot-frame x,
+  // metres) it sees, taken as the farthest back-projection of the bottom image row's pixel
+  // centres (with distortion that row is a curve on the floor). 0 when the bottom row sees no
+  // floor (at or above the horizon).
+  double nearest_visible_floor() const;
+
   // The same camera for images resized to width x height (intrinsics scaled per axis).
   CameraModel resized(int width, int height) const;
 

@@ -38,6 +38,7 @@ std::size_t score_lanes(const ScoreLookUp& in, const double* xy, std::size_t cou
   const I v_step = V::set_int(in.height > 1 ? static_cast<int>(in.stride) : 0);
   const M below_reads = V::mask(in.below_reads), near_reads = V::mask(in.near_reads);
   const D near_x = V::set(in.near_x), behind = V::set(in.behind), out_value = V::set(in.out_value);
+  const D below_value = V::set(in.below_value);
 
   // Two passes over blocks of points, projection then interpolation: each pass's chain of
   // dependent instructions is short enough for the CPU to overlap many iterations.
@@ -73,12 +74,13 @@ std::size_t score_lanes(const ScoreLookUp& in, const double* xy, std::size_t cou
       const M columns = V::both(V::ge(pu, lo_edge), V::lt(pu, u_edge));
       const M rows = V::both(V::ge(pv, lo_edge), V::lt(pv, v_edge));
       const M inside = V::both(V::both(front, V::le(r2, fov)), V::both(columns, rows));
-      const M below = V::both(below_reads, V::both(front, V::ge(pv, v_edge)));
-      // Non-finite points score 1, unreadable ones the policy's value.
+      const M under = V::both(front, V::ge(pv, v_edge));
+      const M below = V::both(below_reads, under);
+      // Non-finite points score 1, unreadable ones the policy's value (below or out of view).
       const M finite = V::both(V::lt(V::abs(x), infinity), V::lt(V::abs(y), infinity));
       V::store(u + j, pu);
       V::store(v + j, pv);
-      V::store(fallback + j, V::select(finite, out_value, one));
+      V::store(fallback + j, V::select(finite, V::select(under, below_value, out_value), one));
       readable[j / L] = V::both(finite, V::either(inside, below));
     }
 

@@ -68,10 +68,11 @@ class TsmMapper final : public TraversabilityMapper {
     s.add_enum("out_of_view", "obstacle", {"obstacle", "free", "value"},
                "Score of points behind the camera or outside the image: +1, -1, or out_of_view_value");
     s.add_double("out_of_view_value", 1.0, "Score for out_of_view: value").range(-1.0, 1.0);
-    s.add_enum("below_view", "bottom_row", {"bottom_row", "out_of_view"},
-               "Points in front of the camera but below the image (the near floor, also beside the robot): read the "
-               "clamped bottom row, which is "
-               "forced traversable, or follow out_of_view");
+    s.add_enum("below_view", "bottom_row", {"bottom_row", "out_of_view", "free", "occupied", "value"},
+               "Points in front of the camera but below the image (the blind zone, also beside the robot): read the "
+               "clamped bottom row (forced traversable), score as out_of_view, -1 (free), +1 (occupied), or "
+               "below_view_value");
+    s.add_double("below_view_value", 1.0, "Score for below_view: value").range(-1.0, 1.0);
     s.add_bool("floor_under_robot", true,
                "bottom_row also covers the floor under the robot behind the camera (to the back of its footprint): "
                "the robot stands on it, so a tube station beside the robot never reads 'behind the camera' (false = "
@@ -149,7 +150,11 @@ class TsmMapper final : public TraversabilityMapper {
     tsm::ViewPolicy v;
     const std::string& mode = p.get_enum("out_of_view");
     v.out_of_view_value = mode == "obstacle" ? 1.0 : mode == "free" ? -1.0 : p.get_double("out_of_view_value");
-    v.below_view_reads_bottom_row = p.get_enum("below_view") == "bottom_row";
+    const std::string& below = p.get_enum("below_view");
+    v.below_view_reads_bottom_row = below == "bottom_row";
+    if (below == "free") v.below_view_value = -1.0;
+    if (below == "occupied") v.below_view_value = 1.0;
+    if (below == "value") v.below_view_value = p.get_double("below_view_value");
     if (p.get_bool("floor_under_robot"))
       v.near_floor_behind = robot.footprint.shape == Footprint::Shape::kCircle ? robot.footprint.radius
                                                                                : 0.5 * robot.footprint.length;

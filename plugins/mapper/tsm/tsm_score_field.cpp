@@ -26,13 +26,10 @@ TsmScoreField::TsmScoreField(cv::Mat score, const CameraModel& camera, const Vie
   L.height = score_.rows;
   L.below_reads = policy_.below_view_reads_bottom_row;
   L.out_value = policy_.out_of_view_value;
-  // The nearest floor the camera sees: the farthest back-projection of the bottom row's pixel
-  // centres (the bottom row is a curve on the floor with distortion; take its far end so that
-  // every moved point lands inside the image).
-  double near_floor = 0.0;
-  for (int u = 0; u < L.width; ++u)
-    if (const auto g = camera_.backproject({static_cast<double>(u), L.height - 1.0}))
-      near_floor = std::max(near_floor, g->x);
+  L.below_value = policy_.below_value();
+  // The nearest floor the camera sees (the far end of the bottom row's curve on the floor, so
+  // that every moved point lands inside the image).
+  const double near_floor = camera_.nearest_visible_floor();
   L.near_x = near_floor + 1e-6;
   L.near_reads = policy_.below_view_reads_bottom_row && near_floor > 0.0;
   L.behind = -policy_.near_floor_behind;
@@ -92,7 +89,9 @@ double TsmScoreField::evaluate(Point2 query, Point2* gradient) const {
   const Point2 point = near_floor_query(query);
   const bool moved = point.x != query.x;
   const GroundProjection p = camera_.project_ground_with_jacobian(point);
-  if (!p.in_front || !readable(p.pixel, p.in_field_of_view)) return policy_.out_of_view_value;
+  if (!p.in_front) return policy_.out_of_view_value;
+  if (!readable(p.pixel, p.in_field_of_view))
+    return p.pixel.v >= look_up_.height - 0.5 ? policy_.below_value() : policy_.out_of_view_value;
   double ds_du = 0.0, ds_dv = 0.0;
   const double value = interpolate(p.pixel.u, p.pixel.v, gradient ? &ds_du : nullptr, gradient ? &ds_dv : nullptr);
   if (gradient)  // a moved point's score does not change with its x

@@ -1,6 +1,7 @@
 #pragma once
 // The ScoreField a TSM frame produces: a score image looked up through the robot's camera.
 
+#include <optional>
 #include <string>
 
 #include <opencv2/core/mat.hpp>
@@ -18,11 +19,17 @@ struct ViewPolicy {
   // The floor between the robot and the nearest floor the camera sees (x in [0, near) in the
   // robot frame), where the camera is blind: true = read the floor at the same lateral offset at
   // that nearest visible distance (the TSM forces the bottom rows free); points still below the
-  // image read the clamped bottom row. false = out_of_view_value.
+  // image read the clamped bottom row. false = below_view_value.
   bool below_view_reads_bottom_row = true;
   // The near-floor rule also covers the floor under the robot behind the camera,
   // x in [-near_floor_behind, 0): the robot stands on it, so it is floor (0 = from x = 0 only).
   double near_floor_behind = 0.0;
+  // Score of points in front of the camera but below the image when they do not read the
+  // bottom row (the camera's blind zone: +1 occupied, -1 free, or any score in between);
+  // unset = out_of_view_value.
+  std::optional<double> below_view_value{};
+  // The score below the image when it is not read: below_view_value or out_of_view_value.
+  double below_value() const { return below_view_value.value_or(out_of_view_value); }
 };
 
 // Ground point (robot frame at capture) -> pixel through `camera` (whose size must equal the

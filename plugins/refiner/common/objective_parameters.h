@@ -11,11 +11,15 @@ namespace saferpath::refiner {
 // official SaferPath constants as defaults.
 void add_scaling_objective_parameters(ParameterSchema& schema);
 
-// Reads them back; the tube width defaults to the robot width (tube_width: 0).
+// Reads them back; the tube width defaults to the robot width plus 2 tube_margin (tube_width: 0).
 ScalingObjectiveSettings scaling_objective_settings(const Parameters& parameters, const RobotDescription& robot);
 
+// The forward reach a feasible refinement needs (min_forward_length, measured from the robot or
+// beyond the camera's blind zone as min_forward_from says); 0 = none.
+double minimum_forward_length(const Parameters& parameters, const RobotDescription& robot);
+
 // Adds the tube-sampling parameters alone (tube_width, tube_lateral_points,
-// tube_interpolation, tube_first_pose) — for refiners with another objective.
+// tube_interpolation, tube_first_pose, tube_margin) — for refiners with another objective.
 void add_tube_parameters(ParameterSchema& schema);
 TubeSpec tube_spec(const Parameters& parameters, const RobotDescription& robot);
 

@@ -29,6 +29,9 @@ ScalingObjective::ScalingObjective(const Trajectory& guidance, const ScoreField&
     qx_.push_back(std::cos(p.theta));
     qy_.push_back(std::sin(p.theta));
   }
+  double reach = 0.0;  // the guidance's farthest forward position
+  for (const Pose2& p : guidance.poses) reach = std::max(reach, p.x);
+  if (settings.min_forward_length > 0.0 && reach > 0.0) min_w_x_ = std::min(settings.min_forward_length, reach) / reach;
   const int lateral = std::max(1, settings.tube.lateral_points);
   for (int j = 0; j < lateral; ++j)
     lateral_.push_back(lateral == 1 ? 0.0 : settings.tube.width * (static_cast<double>(j) / (lateral - 1) - 0.5));
@@ -112,7 +115,7 @@ void ScalingObjective::evaluate(const double* w, std::size_t count, ScalingEvalu
 #endif
   scaling_finish_portable(shape_, w + 2 * rest, count - rest, scores + rest * P, tracking + rest, smooth + rest,
                           cost + rest, max_score + rest, feasible + rest);
-  for (std::size_t i = 0; i < count; ++i) out[i] = {cost[i], feasible[i] != 0, max_score[i]};
+  for (std::size_t i = 0; i < count; ++i) out[i] = {cost[i], feasible[i] != 0 && w[2 * i] >= min_w_x_, max_score[i]};
 }
 
 std::vector<Point2> ScalingObjective::last_tube_points() const {

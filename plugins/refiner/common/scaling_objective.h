@@ -33,6 +33,10 @@ struct ScalingObjectiveSettings {
   double penalty_weight = 100.0;
   double threshold = -0.08;                         // δ (what the independent check demands)
   double search_margin = 0.0;                       // the search demands S <= δ - margin
+  // Feasible also demands that the scaled trajectory reach this far forward (robot frame, m):
+  // w_x * max_k x_k >= min(min_forward_length, max_k x_k) — a refinement may not shrink below
+  // it, or below the guidance's own reach when that is shorter. 0 = no such demand.
+  double min_forward_length = 0.0;
   TubeSpec tube;
 };
 
@@ -69,6 +73,10 @@ class ScalingObjective {
   // out count results): the same results, with one batch look-up of all their tube points.
   void evaluate(const double* w, std::size_t count, ScalingEvaluation* out);
 
+  // The smallest w_x whose scaled trajectory meets min_forward_length (0 when there is no demand,
+  // or the guidance never goes forward).
+  double min_w_x() const { return min_w_x_; }
+
   // The scaled trajectory X_opt for W (headings from geometry), same frame and dt as the guidance.
   Trajectory trajectory(double w_x, double w_y) const;
 
@@ -96,6 +104,7 @@ class ScalingObjective {
   ScalingWorkspace own_workspace_;
   ScalingWorkspace& ws_;   // own_workspace_ or the owner's
   std::size_t last_count_ = 0;  // samples of the last evaluate() call
+  double min_w_x_ = 0.0;
   std::int64_t lookups_ = 0;
 };
 

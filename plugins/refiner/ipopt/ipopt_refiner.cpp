@@ -28,6 +28,25 @@ class IpoptRefiner final : public Refiner {
     s.add_double("max_cpu_time", 1.0, "Ipopt CPU-time limit per frame (when it binds, the answer depends on the machine's speed; ignored where the run's TimeLimits are budgets only)").unit("s").greater_than(0);
     s.add_double("tolerance", 1e-4, "Ipopt convergence tolerance").greater_than(0);
     s.add_bool("warm_start", true, "Start from the previous solution shifted by one step");
+    s.add_enum("start", "both", {"guidance", "stop", "both"},
+               "Cold start (no warm start): the controls that reproduce the guidance, standing still (v = 0: "
+               "feasible whenever the robot's own floor is), or the guidance first and standing still if that "
+               "finds no verified answer");
+    s.add_double("search_margin", 0.02,
+                 "The NLP demands every tube point <= delta - margin; its answers must pass the dense check "
+                 "against delta (as mp_sves)")
+        .range(0.0, 1.0);
+    s.add_int("verify_candidates", 8,
+              "Besides Ipopt's final point, the best evaluated points that met every constraint are kept; the "
+              "first (final point, then by cost) that passes the independent tube check is the answer")
+        .range(1, 1000);
+    s.add_double("min_forward_length", 0.0,
+                 "The last state must reach this far forward (or as far as the guidance, if less), as mp_sves's "
+                 "feasibility demands; with min_forward_from: blind_zone, beyond the nearest visible floor")
+        .unit("m")
+        .range(0.0, 100.0);
+    s.add_enum("min_forward_from", "robot", {"robot", "blind_zone"},
+               "robot: min_forward_length from the robot; blind_zone: from the nearest floor the camera sees");
     add_tube_parameters(s);
     return s;
   }
@@ -41,6 +60,12 @@ class IpoptRefiner final : public Refiner {
     settings_.safety_weight = p.get_double("safety_weight");
     settings_.control_weight = p.get_double("control_weight");
     settings_.threshold = p.get_double("threshold");
+    settings_.search_margin = p.get_double("search_margin");
+    settings_.keep_feasible = static_cast<int>(p.get_int("verify_candidates"));
+    min_forward_ = minimum_forward_length(p, robot_);
+    const std::string& start = p.get_enum("start");
+    start_guidance_ = start != "stop";
+    start_stop_ = start != "guidance";
     settings_.tube = tube_spec(p, robot_);
     settings_.v_min = robot_.min_linear_velocity;
     settings_.v_max = robot_.max_linear_velocity;
@@ -73,80 +98,113 @@ class IpoptRefiner final : public Refiner {
       return out;
     }
     const std::size_t horizon = guidance.size() - 1;
-    const std::vector<double> start = initial_controls(guidance, horizon);
-    Ipopt::SmartPtr<SafetyNlp> nlp = new SafetyNlp(guidance, request.field, settings_, start);
+    // The forward reach demanded: min_forward_length, or the guidance's own when that is less.
+    double reach = 0.0;
+    for (const Pose2& q : guidance.poses) reach = std::max(reach, q.x);
+    SafetyNlpSettings settings = settings_;
+    settings.min_forward = min_forward_ > 0.0 ? std::min(min_forward_, reach) : 0.0;
+    // Starting points, tried in turn until one gives a verified answer.
+    std::vector<std::vector<double>> starts;
+    if (warm_start_ && previous_.size() >= 2) starts.push_back(shifted_previous(horizon));
+    if (start_guidance_) starts.push_back(guidance_controls(guidance, horizon));
+    if (start_stop_) starts.push_back(std::vector<double>(2 * horizon, 0.0));
+    out.message = "";
+    for (const std::vector<double>& start : starts) {
+      if (solve_from(request, settings, start, horizon, out)) break;
+    }
+    if (!std::isfinite(out.cost)) out.cost = 0.0;
+    if (!out.feasible) previous_.clear();
+    return out;
+  }
+
+ private:
+  // One Ipopt solve from `start`; true (and `out` filled as feasible) when its final point or
+  // one of its kept feasible points passes the independent checks.
+  bool solve_from(const RefinementRequest& request, const SafetyNlpSettings& settings, const std::vector<double>& start,
+                  std::size_t horizon, Refinement& out) {
+    const Trajectory& guidance = request.guidance;
+    Ipopt::SmartPtr<SafetyNlp> nlp = new SafetyNlp(guidance, request.field, settings, start);
     Ipopt::ApplicationReturnStatus status;
     {
       const std::lock_guard<std::mutex> lock(ipopt_mutex());  // MUMPS is not thread-safe
       status = app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
     }
-    out.evaluations = nlp->lookups();
+    out.evaluations += nlp->lookups();
     if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app_->Statistics(); Ipopt::IsValid(stats)) {
-      out.iterations = stats->IterationCount();
+      out.iterations += stats->IterationCount();
       out.cost = stats->FinalObjective();
     }
     const bool converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
-    // A limit stopped it: its last iterate counts only if it satisfies every constraint (and,
-    // like any answer, the independent check below).
-    const bool limited = status == Ipopt::Maximum_Iterations_Exceeded || status == Ipopt::Maximum_CpuTime_Exceeded;
-    out.message = "ipopt status " + std::to_string(static_cast<int>(status));
-    if (nlp->solution().size() != 2 * horizon) {
-      previous_.clear();
-      return out;
-    }
-    const std::vector<double>& u = nlp->solution();
-    Trajectory solved = rollout_trajectory(guidance, u, horizon);
-    out.parameters = u;
-    const bool usable = converged || (limited && nlp->max_constraint() <= settings_.threshold);
-    if (usable && solved.is_finite()) {
-      const TubeCheck check = check_tube(solved, request.field, settings_.tube.width, settings_.threshold, 0.02, 5,
-                                         settings_.tube.first_pose);
-      out.evaluations += static_cast<std::int64_t>(check.points);
-      if (check.safe) {
-        out.trajectory = std::move(solved);
-        out.feasible = true;
-        out.status = "feasible";
-        if (!converged) out.message += " (iteration or time limit; the last iterate is safe but not optimal)";
-      } else {
-        out.message += "; failed the independent tube check (max score " + std::to_string(check.max_score) + ")";
+    if (!out.message.empty()) out.message += "; ";
+    out.message += "ipopt status " + std::to_string(static_cast<int>(status));
+    // Candidates in order: the final point when it converged (a limit's last iterate only if it
+    // met every constraint, which puts it among the kept points anyway), then the kept points.
+    std::vector<std::vector<double>> candidates;
+    if (converged && nlp->solution().size() == 2 * horizon) candidates.push_back(nlp->solution());
+    for (const SafetyNlpCandidate& c : nlp->feasible_candidates()) candidates.push_back(c.controls);
+    int rejected = 0;
+    for (const std::vector<double>& u : candidates) {
+      Trajectory solved = rollout_trajectory(guidance, u, horizon);
+      if (!solved.is_finite()) continue;
+      if (settings.min_forward > 0 && solved.poses.back().x < settings.min_forward - 1e-9) {
+        ++rejected;
+        continue;
       }
+      const TubeCheck check = check_tube(solved, request.field, settings.tube.width, settings.threshold, 0.02, 5,
+                                         settings.tube.first_pose);
+      out.evaluations += static_cast<std::int64_t>(check.points);
+      if (!check.safe) {
+        ++rejected;
+        continue;
+      }
+      out.trajectory = std::move(solved);
+      out.parameters = u;
+      out.feasible = true;
+      out.status = "feasible";
+      if (!converged) out.message += " (stopped at a limit; a safe evaluated point, not the optimum)";
+      previous_ = u;
+      return true;
     }
-    if (!std::isfinite(out.cost)) out.cost = 0.0;
-    previous_ = out.feasible ? u : std::vector<double>{};
-    return out;
+    if (rejected > 0) out.message += "; " + std::to_string(rejected) + " candidate(s) failed the independent checks";
+    return false;
   }
 
- private:
-  // Warm start (previous solution shifted by one step) or the controls that would reproduce the
-  // guidance's own geometry, clamped to the bounds.
-  std::vector<double> initial_controls(const Trajectory& g, std::size_t horizon) const {
+  // The previous solution shifted by one step (its last control repeated), clamped.
+  std::vector<double> shifted_previous(std::size_t horizon) const {
     std::vector<double> u(2 * horizon);
-    if (warm_start_ && previous_.size() >= 2) {
-      for (std::size_t k = 0; k < horizon; ++k) {
-        const std::size_t from = std::min(k + 1, previous_.size() / 2 - 1);
-        u[2 * k] = previous_[2 * from];
-        u[2 * k + 1] = previous_[2 * from + 1];
-      }
-    } else {
-      // Euler unicycle: step k moves along heading theta_k, then turns by w_k dt. To follow
-      // segment k, v_k = |segment k| / dt and w_k turns onto segment k+1 (the last one onto the
-      // final reference heading).
-      std::vector<double> direction(horizon);
-      for (std::size_t k = 0; k < horizon; ++k) {
-        const double dx = g.poses[k + 1].x - g.poses[k].x, dy = g.poses[k + 1].y - g.poses[k].y;
-        direction[k] = std::hypot(dx, dy) > 1e-9 ? std::atan2(dy, dx) : (k ? direction[k - 1] : g.poses[0].theta);
-        u[2 * k] = std::hypot(dx, dy) / g.dt;
-      }
-      for (std::size_t k = 0; k < horizon; ++k) {
-        const double next = k + 1 < horizon ? direction[k + 1] : g.poses[horizon].theta;
-        u[2 * k + 1] = wrap_angle(next - direction[k]) / g.dt;
-      }
+    for (std::size_t k = 0; k < horizon; ++k) {
+      const std::size_t from = std::min(k + 1, previous_.size() / 2 - 1);
+      u[2 * k] = previous_[2 * from];
+      u[2 * k + 1] = previous_[2 * from + 1];
     }
+    return clamped(u, horizon);
+  }
+
+  std::vector<double> clamped(std::vector<double> u, std::size_t horizon) const {
     for (std::size_t k = 0; k < horizon; ++k) {
       u[2 * k] = std::clamp(u[2 * k], settings_.v_min, settings_.v_max);
       u[2 * k + 1] = std::clamp(u[2 * k + 1], -settings_.w_max, settings_.w_max);
     }
     return u;
+  }
+
+  // The controls that would reproduce the guidance's own geometry, clamped to the bounds.
+  std::vector<double> guidance_controls(const Trajectory& g, std::size_t horizon) const {
+    std::vector<double> u(2 * horizon);
+    // Euler unicycle: step k moves along heading theta_k, then turns by w_k dt. To follow
+    // segment k, v_k = |segment k| / dt and w_k turns onto segment k+1 (the last one onto the
+    // final reference heading).
+    std::vector<double> direction(horizon);
+    for (std::size_t k = 0; k < horizon; ++k) {
+      const double dx = g.poses[k + 1].x - g.poses[k].x, dy = g.poses[k + 1].y - g.poses[k].y;
+      direction[k] = std::hypot(dx, dy) > 1e-9 ? std::atan2(dy, dx) : (k ? direction[k - 1] : g.poses[0].theta);
+      u[2 * k] = std::hypot(dx, dy) / g.dt;
+    }
+    for (std::size_t k = 0; k < horizon; ++k) {
+      const double next = k + 1 < horizon ? direction[k + 1] : g.poses[horizon].theta;
+      u[2 * k + 1] = wrap_angle(next - direction[k]) / g.dt;
+    }
+    return clamped(u, horizon);
   }
 
   static Trajectory rollout_trajectory(const Trajectory& g, const std::vector<double>& u, std::size_t horizon) {
@@ -163,6 +221,8 @@ class IpoptRefiner final : public Refiner {
   RobotDescription robot_;
   Logger logger_;
   SafetyNlpSettings settings_;
+  double min_forward_ = 0.0;
+  bool start_guidance_ = true, start_stop_ = true;
   bool warm_start_ = true;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
   std::vector<double> previous_;

@@ -31,7 +31,7 @@ SafetyNlp::SafetyNlp(const Trajectory& reference, const ScoreField& field, const
 bool SafetyNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
                              IndexStyleEnum& index_style) {
   n = static_cast<Ipopt::Index>(2 * horizon_);
-  m = static_cast<Ipopt::Index>(stations_.size());
+  m = static_cast<Ipopt::Index>(constraints());
   nnz_jac_g = n * m;  // dense: small problems, and causality zeros are cheap to keep
   nnz_h_lag = 0;      // limited-memory Hessian
   index_style = TNLP::C_STYLE;
@@ -46,10 +46,12 @@ bool SafetyNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Numbe
     x_l[i + 1] = -settings_.w_max;
     x_u[i + 1] = settings_.w_max;
   }
+  const Ipopt::Index tube_rows = static_cast<Ipopt::Index>(stations_.size());
   for (Ipopt::Index i = 0; i < m; ++i) {
     g_l[i] = -1e19;  // Ipopt's "minus infinity"
-    g_u[i] = settings_.threshold;
+    g_u[i] = settings_.threshold - settings_.search_margin;
   }
+  if (m > tube_rows) g_u[tube_rows] = -settings_.min_forward;  // -x_K <= -min_forward
   return true;
 }
 
@@ -73,15 +75,28 @@ void SafetyNlp::update(const Ipopt::Number* x, bool new_x) {
   point_jacobian_.assign(m * n, 0.0);
   // Positions and their Jacobians, station by station.
   std::vector<double> dpx(n), dpy(n);
+  // The core tube (append_tube_points): pose stations across the state's heading, interpolated
+  // ones across their segment's direction (the state's heading for a degenerate segment).
+  const auto across = [&](const Station& st, double& nx, double& ny, double& length) {
+    const Pose2& a = rollout_.state(st.state);
+    const Pose2& b = rollout_.state(std::min(st.state + 1, horizon_));
+    length = std::hypot(b.x - a.x, b.y - a.y);
+    if (st.s > 0 && length > 1e-12) {
+      nx = -(b.y - a.y) / length;
+      ny = (b.x - a.x) / length;
+    } else {
+      nx = -std::sin(a.theta);
+      ny = std::cos(a.theta);
+      length = 0.0;  // the normal follows the heading
+    }
+  };
   for (std::size_t i = 0; i < m; ++i) {
     const Station& st = stations_[i];
     const Pose2& a = rollout_.state(st.state);
-    const std::size_t b_index = std::min(st.state + 1, horizon_);
-    const Pose2& b = rollout_.state(b_index);
-    const double s = st.s;
-    const double heading = a.theta + (st.s > 0 ? s * x[2 * st.state + 1] * dt : 0.0);
-    const double c = std::cos(heading), sn = std::sin(heading);
-    points_[i] = {(1 - s) * a.x + s * b.x - st.alpha * sn, (1 - s) * a.y + s * b.y + st.alpha * c};
+    const Pose2& b = rollout_.state(std::min(st.state + 1, horizon_));
+    double nx = 0, ny = 0, length = 0;
+    across(st, nx, ny, length);
+    points_[i] = {a.x + st.s * (b.x - a.x) + st.alpha * nx, a.y + st.s * (b.y - a.y) + st.alpha * ny};
   }
   field_.score_with_gradient(points_.data(), m, scores_.data(), gradients_.data());
   lookups_ += static_cast<long>(m);
@@ -90,20 +105,33 @@ void SafetyNlp::update(const Ipopt::Number* x, bool new_x) {
     const Station& st = stations_[i];
     const std::size_t b_index = std::min(st.state + 1, horizon_);
     const double s = st.s;
-    const double heading = rollout_.state(st.state).theta + (s > 0 ? s * x[2 * st.state + 1] * dt : 0.0);
-    const double c = std::cos(heading), sn = std::sin(heading);
+    double nx = 0, ny = 0, length = 0;
+    across(st, nx, ny, length);
     const double *ax = rollout_.dx(st.state), *ay = rollout_.dy(st.state), *at = rollout_.dtheta(st.state);
     const double *bx = rollout_.dx(b_index), *by = rollout_.dy(b_index);
     double* row = &point_jacobian_[i * n];
     for (std::size_t j = 0; j < n; ++j) {
-      double dh = at[j];
-      if (s > 0 && j == 2 * st.state + 1) dh += s * dt;
-      dpx[j] = (1 - s) * ax[j] + s * bx[j] - st.alpha * c * dh;
-      dpy[j] = (1 - s) * ay[j] + s * by[j] - st.alpha * sn * dh;
+      const double ddx = bx[j] - ax[j], ddy = by[j] - ay[j];
+      double dnx, dny;
+      if (length > 0) {  // n = R90 d/|d|: dn = R90 (I - u u^T) dd / |d|, u = d/|d| = (ny, -nx)
+        const double ux = ny, uy = -nx, along = ux * ddx + uy * ddy;
+        dnx = -(ddy - uy * along) / length;
+        dny = (ddx - ux * along) / length;
+      } else {  // n = (-sin theta, cos theta)
+        dnx = -ny * at[j];
+        dny = nx * at[j];
+      }
+      dpx[j] = ax[j] + s * ddx + st.alpha * dnx;
+      dpy[j] = ay[j] + s * ddy + st.alpha * dny;
       row[j] = gradients_[i].x * dpx[j] + gradients_[i].y * dpy[j];
     }
     max_constraint_ = std::max(max_constraint_, scores_[i]);
   }
+}
+
+bool SafetyNlp::meets_constraints() const {
+  if (max_constraint_ > settings_.threshold - settings_.search_margin) return false;
+  return settings_.min_forward <= 0 || rollout_.state(horizon_).x >= settings_.min_forward;
 }
 
 bool SafetyNlp::eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number& f) {
@@ -118,6 +146,13 @@ bool SafetyNlp::eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt
   for (double s : scores_) cost += settings_.safety_weight * s;
   for (Ipopt::Index i = 0; i < n; ++i) cost += settings_.control_weight * x[i] * x[i];
   f = cost;
+  if (std::isfinite(cost) && meets_constraints()) {  // keep the best few for verification
+    const auto at = std::lower_bound(candidates_.begin(), candidates_.end(), cost,
+                                     [](const SafetyNlpCandidate& c, double value) { return c.cost < value; });
+    if (at - candidates_.begin() < settings_.keep_feasible)
+      candidates_.insert(at, {cost, std::vector<double>(x, x + n)});
+    if (static_cast<int>(candidates_.size()) > settings_.keep_feasible) candidates_.pop_back();
+  }
   return std::isfinite(cost);
 }
 
@@ -142,7 +177,9 @@ bool SafetyNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, 
 
 bool SafetyNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Number* g) {
   update(x, new_x);
-  for (Ipopt::Index i = 0; i < m; ++i) g[i] = scores_[static_cast<std::size_t>(i)];
+  const Ipopt::Index tube_rows = static_cast<Ipopt::Index>(stations_.size());
+  for (Ipopt::Index i = 0; i < tube_rows; ++i) g[i] = scores_[static_cast<std::size_t>(i)];
+  if (m > tube_rows) g[tube_rows] = -rollout_.state(horizon_).x;
   return true;
 }
 
@@ -159,6 +196,10 @@ bool SafetyNlp::eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, I
   }
   update(x, new_x);
   std::copy(point_jacobian_.begin(), point_jacobian_.end(), values);
+  if (static_cast<std::size_t>(m) > stations_.size()) {  // the forward-reach row: -d x_K / d u
+    const double* dx = rollout_.dx(horizon_);
+    for (Ipopt::Index j = 0; j < n; ++j) values[stations_.size() * static_cast<std::size_t>(n) + j] = -dx[j];
+  }
   return true;
 }
 

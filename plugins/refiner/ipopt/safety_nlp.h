@@ -3,7 +3,11 @@
 // unicycle controls of the horizon:
 //
 //   min_u  sum_{k=1..K} |x_k - r_k|^2_Q (heading error wrapped) + lambda_s sum_p S(p) + r |u|^2
-//   s.t.   S(p) <= delta for every tube point p of the rolled-out states,   u in bounds
+//   s.t.   S(p) <= delta - margin for every tube point p of the rolled-out states, u in bounds
+//          [x_K >= min_forward, when set]
+//
+// The tube points are the core tube's (append_tube_points): pose stations across the state's
+// heading, interpolated stations across their segment's direction.
 //
 // with exact first derivatives (the field's score_with_gradient: exact for bilinear
 // interpolation) and Ipopt's limited-memory Hessian.
@@ -23,9 +27,18 @@ struct SafetyNlpSettings {
   double q_x = 100.0, q_y = 100.0, q_theta = 50.0;
   double safety_weight = 50.0;
   double control_weight = 0.01;
-  double threshold = -0.08;
+  double threshold = -0.08;     // δ: what the independent check demands
+  double search_margin = 0.0;   // the NLP's constraints demand S(p) <= δ - margin
+  double min_forward = 0.0;     // > 0: one more constraint, the last state's x >= min_forward (robot frame)
   TubeSpec tube;
   double v_min = 0.0, v_max = 0.3, w_max = 1.0;
+  int keep_feasible = 8;        // best evaluated points that met every constraint, kept for verification
+};
+
+// A point the solver evaluated that met every constraint of the NLP.
+struct SafetyNlpCandidate {
+  double cost = 0.0;
+  std::vector<double> controls;
 };
 
 class SafetyNlp : public Ipopt::TNLP {
@@ -34,10 +47,13 @@ class SafetyNlp : public Ipopt::TNLP {
   SafetyNlp(const Trajectory& reference, const ScoreField& field, const SafetyNlpSettings& settings,
             std::vector<double> initial_controls);
 
-  // After a solve: the best controls Ipopt returned, and the largest constraint value.
+  // After a solve: the best controls Ipopt returned, and the largest tube score there.
   const std::vector<double>& solution() const { return solution_; }
   double max_constraint() const { return max_constraint_; }
-  std::size_t constraints() const { return stations_.size(); }
+  std::size_t constraints() const { return stations_.size() + (settings_.min_forward > 0 ? 1 : 0); }
+  // The lowest-cost points evaluated during the solve that met every constraint (tube scores
+  // <= δ - margin and the forward reach), best first, at most keep_feasible.
+  const std::vector<SafetyNlpCandidate>& feasible_candidates() const { return candidates_; }
   long lookups() const { return lookups_; }
 
   // Ipopt::TNLP
@@ -80,6 +96,9 @@ class SafetyNlp : public Ipopt::TNLP {
   double max_constraint_ = 0.0;
   long lookups_ = 0;
   bool evaluated_ = false;
+  std::vector<SafetyNlpCandidate> candidates_;
+  // True when the rolled-out state of the last update() meets every constraint.
+  bool meets_constraints() const;
 };
 
 }  // namespace saferpath::refiner
