@@ -1,8 +1,9 @@
 // Refiners on TSM score fields of rendered scenes (floor + boxes, the Go2 camera):
 //  - MP-SVES with the official settings (P=1, m=100, N=10, 6 waypoints; target <= 0.34 ms)
 //    and the paper's (P=4, m=32, N=10, 8 waypoints; target <= 0.5 ms);
-//  - MP-SVES against the Ipopt baseline on the same 200 synthetic cases (target: >= 20x faster
-//    at an equal or higher feasible rate), every "feasible" output re-checked on a dense tube.
+//  - every refiner formulation on the same 200 synthetic cases (MP-SVES; the control-horizon
+//    Ipopt NLP as it was set up before and as set up fairly; J(W) with Ipopt and SLSQP), every
+//    "feasible" output re-checked on a dense tube.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -107,49 +108,55 @@ void BM_MpSvesPaperSettings(benchmark::State& state) {
 }
 BENCHMARK(BM_MpSvesPaperSettings)->Unit(benchmark::kMicrosecond);
 
-// 200 cases, both refiners, one pass (the counters are the result).
-void BM_MpSvesVersusIpopt200Cases(benchmark::State& state) {
+// The same 200 cases for every formulation, one pass each (the counters are the result):
+// feasible rate, "feasible" outputs that fail an independent dense re-check (robot width,
+// delta = -0.08), time, iterations and look-ups per case. Cold starts (no warm start) so that
+// every case is solved alone.
+void run_200_cases(benchmark::State& state, const std::string& yaml) {
   const RobotDescription robot = go2_robot();
   auto tsm = make_tsm(robot);
-  auto sves = test::make_plugin<Refiner>(registry(), robot, "{plugin: mp_sves, warm_start: false}", 1);
-  auto ipopt = test::make_plugin<Refiner>(registry(), robot, "{plugin: ipopt, warm_start: false}", 1);
+  auto refiner = test::make_plugin<Refiner>(registry(), robot, yaml, 1);
   std::mt19937_64 rng(2024);
   std::vector<Case> cases;
   for (int i = 0; i < 200; ++i) cases.push_back(make_case(rng, 8, *tsm));
   const RobotState s;
   using Clock = std::chrono::steady_clock;
   for (auto _ : state) {
-    double t_sves = 0, t_ipopt = 0;
-    int f_sves = 0, f_ipopt = 0, recheck_failures = 0;
-    double ipopt_iterations = 0, ipopt_lookups = 0;
+    double seconds = 0, iterations = 0, lookups = 0;
+    int feasible = 0, recheck_failures = 0;
     for (const Case& c : cases) {
-      auto t0 = Clock::now();
-      const Refinement a = sves->refine({c.guidance, *c.field, s});
-      auto t1 = Clock::now();
-      const Refinement b = ipopt->refine({c.guidance, *c.field, s});
-      auto t2 = Clock::now();
-      t_sves += std::chrono::duration<double>(t1 - t0).count();
-      t_ipopt += std::chrono::duration<double>(t2 - t1).count();
-      ipopt_iterations += b.iterations;
-      ipopt_lookups += static_cast<double>(b.evaluations);
-      for (const Refinement* r : {&a, &b}) {
-        if (!r->feasible) continue;
-        (r == &a ? f_sves : f_ipopt) += 1;
-        if (!check_tube(r->trajectory, *c.field, robot.width, -0.08).safe) ++recheck_failures;
-      }
+      const auto t0 = Clock::now();
+      const Refinement r = refiner->refine({c.guidance, *c.field, s});
+      seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+      iterations += r.iterations;
+      lookups += static_cast<double>(r.evaluations);
+      if (!r.feasible) continue;
+      ++feasible;
+      if (!check_tube(r.trajectory, *c.field, robot.width, -0.08).safe) ++recheck_failures;
     }
-    if (recheck_failures > 0) state.SkipWithError("a 'feasible' refinement failed the independent tube check");
-    state.counters["mp_sves_feasible_rate"] = f_sves / 200.0;
-    state.counters["ipopt_feasible_rate"] = f_ipopt / 200.0;
-    state.counters["mp_sves_ms_per_case"] = 1e3 * t_sves / 200.0;
-    state.counters["ipopt_ms_per_case"] = 1e3 * t_ipopt / 200.0;
-    state.counters["speedup"] = t_ipopt / t_sves;
-    state.counters["ipopt_iterations_per_case"] = ipopt_iterations / 200.0;
-    state.counters["ipopt_lookups_per_case"] = ipopt_lookups / 200.0;
+    state.counters["feasible_rate"] = feasible / 200.0;
     state.counters["recheck_failures"] = recheck_failures;
+    state.counters["ms_per_case"] = 1e3 * seconds / 200.0;
+    state.counters["iterations_per_case"] = iterations / 200.0;
+    state.counters["lookups_per_case"] = lookups / 200.0;
   }
 }
-BENCHMARK(BM_MpSvesVersusIpopt200Cases)->Iterations(1)->Unit(benchmark::kMillisecond);
+// MP-SVES at the paper's settings (the shipped method's refiner).
+BENCHMARK_CAPTURE(run_200_cases, mp_sves, std::string("{plugin: mp_sves, warm_start: false}"))
+    ->Name("BM_200Cases/mp_sves")->Iterations(1)->Unit(benchmark::kMillisecond);
+// The paper's conventional baseline, as it was set up before the fair-comparison work: the
+// guidance's controls as the only start, constraints at delta (no margin), only the final point.
+BENCHMARK_CAPTURE(run_200_cases, ipopt_controls_unfair,
+                  std::string("{plugin: ipopt, warm_start: false, start: guidance, search_margin: 0, verify_candidates: 0}"))
+    ->Name("BM_200Cases/ipopt_controls_previous_setup")->Iterations(1)->Unit(benchmark::kMillisecond);
+// The same NLP set up as fairly as MP-SVES: margin, candidate verification, guidance and stop starts.
+BENCHMARK_CAPTURE(run_200_cases, ipopt_controls, std::string("{plugin: ipopt, warm_start: false}"))
+    ->Name("BM_200Cases/ipopt_controls")->Iterations(1)->Unit(benchmark::kMillisecond);
+// MP-SVES's own problem J(W) with gradient solvers, multi-started from its particle means.
+BENCHMARK_CAPTURE(run_200_cases, scaling_ipopt, std::string("{plugin: scaling_nlp, solver: ipopt, warm_start: false}"))
+    ->Name("BM_200Cases/scaling_nlp_ipopt")->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(run_200_cases, scaling_slsqp, std::string("{plugin: scaling_nlp, solver: slsqp, warm_start: false}"))
+    ->Name("BM_200Cases/scaling_nlp_slsqp")->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

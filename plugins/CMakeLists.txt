@@ -17,6 +17,7 @@ set(SAFERPATH_PLUGIN_FOLDERS
   refiner/mp_sves
   refiner/nlopt
   refiner/ipopt
+  refiner/scaling_nlp
   supervisor/passthrough
   supervisor/emergency_indicator
   tracker/pd

@@ -94,7 +94,7 @@ saferpath_add_test(safety_nlp_tests LABELS core
           ${PROJECT_SOURCE_DIR}/plugins/refiner/ipopt/control_rollout.cpp
   LINK saferpath_refiner_common saferpath_ipopt)
 target_include_directories(safety_nlp_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/refiner/ipopt)
-add_dependencies(solver_refiner_tests saferpath_refiner_nlopt saferpath_refiner_ipopt)
+add_dependencies(solver_refiner_tests saferpath_refiner_nlopt saferpath_refiner_ipopt saferpath_refiner_scaling_nlp)
 
 # The experiment runner (closed-loop trials in the simulator, results folders).
 saferpath_add_test(experiment_tests LABELS core SOURCES experiment/runner_test.cpp LINK saferpath::experiment)

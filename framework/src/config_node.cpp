@@ -92,7 +92,9 @@ ConfigNode merge_config(ConfigNode base, const ConfigNode& overlay) {
     return overlay;
   for (const ConfigNode::Entry& e : overlay.entries()) {
     ConfigNode* existing = base.find(e.key);
-    if (existing != nullptr && existing->is_map() && e.value.is_map()) {
+    if (e.value.is_null()) {  // a null value removes the key (as `--set key=null` does)
+      base.erase(e.key);
+    } else if (existing != nullptr && existing->is_map() && e.value.is_map()) {
       ConfigNode merged = merge_config(*existing, e.value);
       base.set(e.key, std::move(merged), e.key_location);
     } else {

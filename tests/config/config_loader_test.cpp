@@ -50,6 +50,19 @@ TEST(ConfigLoader, ExtendsDeepMergesLaterWinsListsReplace) {
   EXPECT_NE(at(n, "keep").location().file.find("base.yaml"), std::string::npos);
 }
 
+TEST(ConfigLoader, ANullValueRemovesTheKeyItOverrides) {
+  TempDir dir;
+  dir.write("base.yaml", "methods: {a: {x: 1}, b: {x: 2}}\nkeep: 1\ndrop: 2\n");
+  const std::string top = dir.write("top.yaml", "extends: base.yaml\nmethods: {a: null, c: {x: 3}}\ndrop: ~\nnew: null\n");
+  const ConfigNode n = ConfigLoader().load_file(top);
+  EXPECT_EQ(n.find("methods")->find("a"), nullptr);
+  EXPECT_EQ(at(n, "methods.b.x").text(), "2");
+  EXPECT_EQ(at(n, "methods.c.x").text(), "3");
+  EXPECT_EQ(n.find("drop"), nullptr);
+  EXPECT_EQ(n.find("new"), nullptr);  // nothing to remove: no key either
+  EXPECT_EQ(at(n, "keep").text(), "1");
+}
+
 TEST(ConfigLoader, APluginSectionNamingAnotherPluginReplacesInsteadOfMerging) {
   TempDir dir;
   dir.write("base.yaml", "refiner: {plugin: mp_sves, particles: 4, threshold: -0.1}\ntracker: {plugin: mpc, horizon: 10}\n");

@@ -1,6 +1,7 @@
 // The lane-written arithmetic of the scaling objective (plugins/refiner/common/scaling_kernels.h)
 // and its atan2 (plugins/simd/lanes_math.h): accuracy against libm, and every instruction set
 // giving the portable version's bits.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -107,6 +108,29 @@ TEST(ScalingObjective, BatchEvaluationEqualsOneSampleEvaluations) {
   }
   EXPECT_GT(feasible, 0);
   EXPECT_LT(feasible, 43);
+}
+
+TEST(ScalingObjective, LastSampleScoresReadEachSampleOfABatchInOrder) {
+  // 43 samples: groups of 8 (AVX-512), 4 (AVX2) and single ones, whatever the CPU has. Each
+  // sample's scores read back from the batch equal the field's scores of its own tube points.
+  const Case c = make_case(43);
+  const test::DiscField field({0.6, 0.1}, 0.25, 0.2);
+  refiner::ScalingObjective batch(c.guidance, field, c.settings), single(c.guidance, field, c.settings);
+  std::vector<refiner::ScalingEvaluation> out(43);
+  batch.evaluate(c.w.data(), 43, out.data());
+  const std::size_t P = batch.points_per_sample();
+  ASSERT_GT(P, 0u);
+  std::vector<std::vector<double>> read(43, std::vector<double>(P));
+  for (std::size_t i = 0; i < 43; ++i) batch.last_sample_scores(i, read[i].data());
+  for (std::size_t i = 0; i < 43; ++i) {
+    single.evaluate(c.w[2 * i], c.w[2 * i + 1]);
+    const std::vector<Point2> points = single.last_tube_points();
+    ASSERT_EQ(points.size(), P);
+    std::vector<double> expected(P);
+    field.score(points.data(), P, expected.data());
+    for (std::size_t j = 0; j < P; ++j) EXPECT_TRUE(same_bits(read[i][j], expected[j])) << i << ", point " << j;
+    EXPECT_EQ(*std::max_element(read[i].begin(), read[i].end()), out[i].max_score) << i;
+  }
 }
 
 #if defined(__x86_64__) || defined(__i386__)

@@ -1,4 +1,4 @@
-// The `nlopt` and `ipopt` refiners on analytic fields.
+// The `nlopt`, `ipopt` and `scaling_nlp` refiners on analytic fields.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,7 +37,8 @@ class SolverRefiners : public ::testing::TestWithParam<std::string> {
   // GetParam() with its time limit (Ipopt's CPU time, NLopt's wall time) set to `seconds`.
   static std::string with_time_limit(const std::string& yaml, const char* seconds) {
     std::string out = yaml;
-    out.insert(out.size() - 1, std::string(yaml.find("ipopt") != std::string::npos ? ", max_cpu_time: " : ", max_time: ") + seconds);
+    out.insert(out.size() - 1,
+               std::string(yaml.find("plugin: ipopt") != std::string::npos ? ", max_cpu_time: " : ", max_time: ") + seconds);
     return out;
   }
 
@@ -48,6 +49,10 @@ class SolverRefiners : public ::testing::TestWithParam<std::string> {
 PluginRegistry* SolverRefiners::registry_ = nullptr;
 
 TEST_P(SolverRefiners, FeasibleOnTheHalfPlaneCase) {
+  // A clipped field: beyond 0.5 m from the edge the score is flat (+1 or -1), its gradient zero.
+  // The gradient solvers of J(W) stall there (docs/algorithms.md, scaling_nlp); they are tested
+  // on an unclipped field below.
+  if (GetParam().find("scaling_nlp") != std::string::npos) GTEST_SKIP() << "clipped field";
   const test::HalfPlaneField field(-0.5, 0.5);
   const Trajectory guidance = curving_right();
   ASSERT_FALSE(check_tube(guidance, field, 0.3, -0.08).safe);
@@ -137,11 +142,52 @@ TEST_P(SolverRefiners, AlreadySafeGuidanceIsKept) {
   }
 }
 
+TEST_P(SolverRefiners, ScalingNlpFindsTheNearestFeasibleScaling) {
+  // The gradient solvers of J(W) (scaling_nlp) with the safety reward off, on an unclipped
+  // half plane (score linear in y over the whole problem): the answer is the feasible scaling
+  // nearest to the guidance. Golden value: a brute-force grid over W with the dense
+  // independent check, computed here (tracking cost 100 dx^2 + 100 dy^2 + 50 dtheta^2).
+  if (GetParam().find("scaling_nlp") == std::string::npos) GTEST_SKIP() << "scaling_nlp only";
+  const test::HalfPlaneField field(-1.0, 5.0);
+  const Trajectory guidance = curving_right();
+  const auto tracking = [&](double wx, double wy, Trajectory* scaled) {
+    std::vector<Point2> p;
+    for (const Pose2& q : guidance.poses) p.push_back({wx * q.x, wy * q.y});
+    const Trajectory t = Trajectory::from_points(p, guidance.dt, Frame::kRobot);
+    double c = 0;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      const double dx = t.poses[k].x - guidance.poses[k].x, dy = t.poses[k].y - guidance.poses[k].y;
+      const double dth = wrap_angle(t.poses[k].theta - guidance.poses[k].theta);
+      c += 100 * dx * dx + 100 * dy * dy + 50 * dth * dth;
+    }
+    if (scaled) *scaled = t;
+    return c;
+  };
+  double best = 1e18;
+  for (double wx = 0.5; wx <= 1.5; wx += 0.01)
+    for (double wy = 0.0; wy <= 0.3; wy += 0.002) {
+      Trajectory t;
+      const double c = tracking(wx, wy, &t);
+      if (c < best && check_tube(t, field, 0.3, -0.08).safe) best = c;
+    }
+  ASSERT_LT(best, 1e17);
+  std::string yaml = GetParam();
+  yaml.insert(yaml.size() - 1, ", safety_weight: 0, search_margin: 0, max_iterations: 200");
+  const Refinement out = make(yaml)->refine({guidance, field, state_});
+  ASSERT_TRUE(out.feasible) << out.brief_report();
+  EXPECT_TRUE(check_tube(out.trajectory, field, 0.3, -0.08).safe);
+  EXPECT_LE(tracking(out.parameters[0], out.parameters[1], nullptr), best * 1.03)
+      << out.brief_report() << " grid optimum " << best;
+}
+
 INSTANTIATE_TEST_SUITE_P(Solvers, SolverRefiners,
                          ::testing::Values("{plugin: nlopt, algorithm: cobyla}", "{plugin: nlopt, algorithm: isres}",
-                                           "{plugin: nlopt, algorithm: direct_l}", "{plugin: ipopt}"),
+                                           "{plugin: nlopt, algorithm: direct_l}", "{plugin: ipopt}",
+                                           "{plugin: scaling_nlp, solver: ipopt}", "{plugin: scaling_nlp, solver: slsqp}"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            const std::string& s = info.param;
+                           if (s.find("scaling_nlp") != std::string::npos)
+                             return "scaling_nlp_" + s.substr(s.find("solver: ") + 8, s.find('}') - s.find("solver: ") - 8);
                            if (s.find("ipopt") != std::string::npos) return std::string("ipopt");
                            return s.substr(s.find("algorithm: ") + 11, s.find('}') - s.find("algorithm: ") - 11);
                          });

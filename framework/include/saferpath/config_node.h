@@ -95,7 +95,8 @@ class ConfigLoader {
 
 // Deep merge: `overlay` onto `base` (maps merge recursively, everything else replaces). Two
 // maps whose `plugin:` scalars differ do not merge: the overlay replaces the base (a stage
-// switched to another plugin keeps none of the old plugin's parameters).
+// switched to another plugin keeps none of the old plugin's parameters). A null overlay value
+// removes the key from the result.
 ConfigNode merge_config(ConfigNode base, const ConfigNode& overlay);
 
 // Writes a node tree as YAML text (block style, keys in order).

@@ -92,6 +92,8 @@ void ScalingObjective::evaluate(const double* w, std::size_t count, ScalingEvalu
   narrow = lanes >= 4 ? (count - wide) - (count - wide) % 4 : 0;
 #endif
   const std::size_t rest = wide + narrow;
+  last_wide_ = wide;
+  last_narrow_ = narrow;
   if (shape_.poses == 0) {
     std::fill(tracking, tracking + count, 0.0);
     std::fill(smooth, smooth + count, 0.0);
@@ -116,6 +118,24 @@ void ScalingObjective::evaluate(const double* w, std::size_t count, ScalingEvalu
   scaling_finish_portable(shape_, w + 2 * rest, count - rest, scores + rest * P, tracking + rest, smooth + rest,
                           cost + rest, max_score + rest, feasible + rest);
   for (std::size_t i = 0; i < count; ++i) out[i] = {cost[i], feasible[i] != 0 && w[2 * i] >= min_w_x_, max_score[i]};
+}
+
+void ScalingObjective::last_sample_scores(std::size_t sample, double* out) const {
+  const std::size_t P = shape_.point_count;
+  // Point i of lane s of group g of an L-lane version is element g L P + i L + s of its part.
+  std::size_t base = 0, lanes = 1, index = sample;
+  if (sample < last_wide_) {
+    lanes = 8;
+  } else if (sample < last_wide_ + last_narrow_) {
+    base = last_wide_ * P;
+    index = sample - last_wide_;
+    lanes = 4;
+  } else {
+    base = (last_wide_ + last_narrow_) * P;
+    index = sample - last_wide_ - last_narrow_;
+  }
+  const double* group = ws_.scores.data() + base + (index / lanes) * lanes * P;
+  for (std::size_t i = 0; i < P; ++i) out[i] = group[i * lanes + index % lanes];
 }
 
 std::vector<Point2> ScalingObjective::last_tube_points() const {

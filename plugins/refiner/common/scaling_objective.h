@@ -80,6 +80,12 @@ class ScalingObjective {
   // The scaled trajectory X_opt for W (headings from geometry), same frame and dt as the guidance.
   Trajectory trajectory(double w_x, double w_y) const;
 
+  // The tube-point scores of sample `sample` of the last evaluate() call, points_per_sample()
+  // values into `out`, in the order of last_tube_points() (the call's buffers interleave the
+  // samples of each lane group, scaling_kernels.h; this reads them back in order).
+  void last_sample_scores(std::size_t sample, double* out) const;
+  std::size_t points_per_sample() const { return shape_.point_count; }
+
   // Score look-ups made so far.
   std::int64_t lookups() const { return lookups_; }
 
@@ -104,6 +110,7 @@ class ScalingObjective {
   ScalingWorkspace own_workspace_;
   ScalingWorkspace& ws_;   // own_workspace_ or the owner's
   std::size_t last_count_ = 0;  // samples of the last evaluate() call
+  std::size_t last_wide_ = 0, last_narrow_ = 0;  // how many of them the 8- and 4-lane versions took
   double min_w_x_ = 0.0;
   std::int64_t lookups_ = 0;
 };

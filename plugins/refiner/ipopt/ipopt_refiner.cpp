@@ -38,8 +38,9 @@ class IpoptRefiner final : public Refiner {
         .range(0.0, 1.0);
     s.add_int("verify_candidates", 8,
               "Besides Ipopt's final point, the best evaluated points that met every constraint are kept; the "
-              "first (final point, then by cost) that passes the independent tube check is the answer")
-        .range(1, 1000);
+              "first (final point, then by cost) that passes the independent tube check is the answer (0 = the "
+              "final point only, when it converged or stopped at a limit meeting every constraint)")
+        .range(0, 1000);
     s.add_double("min_forward_length", 0.0,
                  "The last state must reach this far forward (or as far as the guidance, if less), as mp_sves's "
                  "feasibility demands; with min_forward_from: blind_zone, beyond the nearest visible floor")
@@ -138,9 +139,12 @@ class IpoptRefiner final : public Refiner {
     if (!out.message.empty()) out.message += "; ";
     out.message += "ipopt status " + std::to_string(static_cast<int>(status));
     // Candidates in order: the final point when it converged (a limit's last iterate only if it
-    // met every constraint, which puts it among the kept points anyway), then the kept points.
+    // met every tube constraint), then the kept points.
     std::vector<std::vector<double>> candidates;
-    if (converged && nlp->solution().size() == 2 * horizon) candidates.push_back(nlp->solution());
+    const bool limited = status == Ipopt::Maximum_Iterations_Exceeded || status == Ipopt::Maximum_CpuTime_Exceeded;
+    const bool final_usable =
+        converged || (limited && nlp->max_constraint() <= settings.threshold - settings.search_margin);
+    if (final_usable && nlp->solution().size() == 2 * horizon) candidates.push_back(nlp->solution());
     for (const SafetyNlpCandidate& c : nlp->feasible_candidates()) candidates.push_back(c.controls);
     int rejected = 0;
     for (const std::vector<double>& u : candidates) {
