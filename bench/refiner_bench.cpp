@@ -157,6 +157,12 @@ BENCHMARK_CAPTURE(run_200_cases, scaling_ipopt, std::string("{plugin: scaling_nl
     ->Name("BM_200Cases/scaling_nlp_ipopt")->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(run_200_cases, scaling_slsqp, std::string("{plugin: scaling_nlp, solver: slsqp, warm_start: false}"))
     ->Name("BM_200Cases/scaling_nlp_slsqp")->Iterations(1)->Unit(benchmark::kMillisecond);
+// The gradient solvers on a Gaussian-smoothed field (sigma 0.1 m; answers checked on the real one).
+BENCHMARK_CAPTURE(run_200_cases, ipopt_smoothed, std::string("{plugin: ipopt, warm_start: false, field_smoothing: 0.1}"))
+    ->Name("BM_200Cases/ipopt_controls_smoothed")->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(run_200_cases, slsqp_smoothed,
+                  std::string("{plugin: scaling_nlp, solver: slsqp, warm_start: false, field_smoothing: 0.1}"))
+    ->Name("BM_200Cases/scaling_nlp_slsqp_smoothed")->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -57,7 +57,7 @@ endif()
 
 # Refiners: MP-SVES (plugin through the registry, and its optimiser compiled in directly).
 saferpath_add_test(mp_sves_tests LABELS core
-  SOURCES plugins/mp_sves_test.cpp plugins/scaling_kernels_test.cpp
+  SOURCES plugins/mp_sves_test.cpp plugins/scaling_kernels_test.cpp plugins/smoothed_score_field_test.cpp
           ${PROJECT_SOURCE_DIR}/plugins/refiner/mp_sves/sves_optimizer.cpp
   LINK Eigen3::Eigen saferpath_refiner_common)
 target_include_directories(mp_sves_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/refiner/mp_sves)

@@ -35,6 +35,14 @@ std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
   return buffer;
 }
 
+// A CSV field, quoted (RFC 4180) when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
 }  // namespace
 
 Interval wilson_interval(int successes, int n, double z) {
@@ -127,12 +135,11 @@ std::string summary_csv(const std::vector<MethodSummary>& summaries) {
   }
   out << "\n";
   for (const MethodSummary& s : summaries) {
-    out << s.method << "," << s.label << "," << s.trials << "," << s.successes << "," << s.success_rate << ","
+    out << csv_field(s.method) << "," << csv_field(s.label) << "," << s.trials << "," << s.successes << "," << s.success_rate << ","
         << s.success_ci.low << "," << s.success_ci.high << "," << s.solvable << "," << s.solvable_successes << ","
         << s.collisions_mean << "," << s.collisions_sd << ","
         << s.time_mean << "," << s.time_sd << "," << s.path_mean << "," << s.clearance_mean << "," << s.clearance_min
         << "," << s.emergency_mean;
-    for (std::size_t st = 0; st < kPipelineStageCount; ++st) out << "," << s.p50_ms[st] << "," << s.p99_ms[st];
     for (int n : s.outcomes) out << "," << n;
     if (s.paired)
       out << "," << s.collision_difference.pairs << "," << s.success_test.only_first << ","
@@ -140,6 +147,7 @@ std::string summary_csv(const std::vector<MethodSummary>& summaries) {
           << s.collision_difference.low << "," << s.collision_difference.high;
     else
       out << ",,,,,,,";
+    for (std::size_t st = 0; st < kPipelineStageCount; ++st) out << "," << s.p50_ms[st] << "," << s.p99_ms[st];
     out << "\n";
   }
   return out.str();

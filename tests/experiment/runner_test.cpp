@@ -276,6 +276,65 @@ TEST_F(Runner, SummaryPairsEveryMethodWithTheFirst) {
   EXPECT_EQ(outcomes, 2);
 }
 
+TEST(Summary, CsvColumnsMatchTheirHeaderAndLabelsAreQuoted) {
+  MethodSummary a, b;
+  a.method = "first";
+  a.label = "Baseline (guidance, PD)";  // a comma: quoted
+  a.trials = 4;
+  a.successes = 3;
+  a.outcomes = {3, 1, 0, 0};
+  b.method = "second";
+  b.label = "say \"hi\"";
+  b.trials = 4;
+  b.outcomes = {0, 0, 4, 0};
+  b.paired = true;
+  b.success_test = mcnemar_exact(3, 0);
+  b.collision_difference.pairs = 4;
+  const std::string csv = summary_csv({a, b});
+  // A minimal RFC 4180 reader: fields per line, quotes honoured.
+  const auto fields = [](const std::string& line) {
+    std::vector<std::string> out(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        out.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = !quoted;
+      } else if (c == ',' && !quoted) {
+        out.emplace_back();
+      } else {
+        out.back() += c;
+      }
+    }
+    return out;
+  };
+  std::istringstream in(csv);
+  std::string header_line, first_line, second_line;
+  std::getline(in, header_line);
+  std::getline(in, first_line);
+  std::getline(in, second_line);
+  const std::vector<std::string> header = fields(header_line), first = fields(first_line), second = fields(second_line);
+  ASSERT_EQ(first.size(), header.size());
+  ASSERT_EQ(second.size(), header.size());
+  const auto column = [&](const std::vector<std::string>& row, const std::string& name) {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return row[i];
+    ADD_FAILURE() << "no column " << name;
+    return std::string();
+  };
+  EXPECT_EQ(column(first, "label"), "Baseline (guidance, PD)");
+  EXPECT_EQ(column(second, "label"), "say \"hi\"");
+  EXPECT_EQ(column(first, "outcome_success"), "3");
+  EXPECT_EQ(column(first, "outcome_collision"), "1");
+  EXPECT_EQ(column(second, "outcome_stuck"), "4");
+  EXPECT_EQ(column(first, "paired_trials"), "");
+  EXPECT_EQ(column(second, "paired_trials"), "4");
+  EXPECT_EQ(column(second, "mcnemar_only_reference"), "3");
+  EXPECT_EQ(column(second, "mcnemar_p"), "0.25");
+}
+
 TEST_F(Runner, TuningSeedsAreAnotherTrialSetAndNeverResumeAsEvaluation) {
   const std::string file = std::string(SAFERPATH_SOURCE_DIR) + "/configs/experiments/smoke_corridor.yaml";
   const ExperimentDocument evaluation = load_experiment(file, {"trials=1"}, registry_);

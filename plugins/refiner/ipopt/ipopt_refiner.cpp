@@ -6,9 +6,11 @@
 
 #include <cmath>
 #include <mutex>
+#include <optional>
 
 #include "objective_parameters.h"
 #include "safety_nlp.h"
+#include "smoothed_score_field.h"
 #include "saferpath/ipopt_lock.h"
 #include "saferpath/plugin.h"
 #include "saferpath/refiner.h"
@@ -48,6 +50,11 @@ class IpoptRefiner final : public Refiner {
         .range(0.0, 100.0);
     s.add_enum("min_forward_from", "robot", {"robot", "blind_zone"},
                "robot: min_forward_length from the robot; blind_zone: from the nearest floor the camera sees");
+    s.add_double("field_smoothing", 0.0,
+                 "Gaussian smoothing sigma of the score field the NLP sees (a gradient across the clipped field's "
+                 "plateaus); answers are checked on the unsmoothed field (0 = none)")
+        .unit("m")
+        .range(0.0, 1.0);
     add_tube_parameters(s);
     return s;
   }
@@ -63,6 +70,7 @@ class IpoptRefiner final : public Refiner {
     settings_.threshold = p.get_double("threshold");
     settings_.search_margin = p.get_double("search_margin");
     settings_.keep_feasible = static_cast<int>(p.get_int("verify_candidates"));
+    smoothing_ = p.get_double("field_smoothing");
     min_forward_ = minimum_forward_length(p, robot_);
     const std::string& start = p.get_enum("start");
     start_guidance_ = start != "stop";
@@ -124,7 +132,10 @@ class IpoptRefiner final : public Refiner {
   bool solve_from(const RefinementRequest& request, const SafetyNlpSettings& settings, const std::vector<double>& start,
                   std::size_t horizon, Refinement& out) {
     const Trajectory& guidance = request.guidance;
-    Ipopt::SmartPtr<SafetyNlp> nlp = new SafetyNlp(guidance, request.field, settings, start);
+    std::optional<SmoothedScoreField> smoothed;
+    if (smoothing_ > 0) smoothed.emplace(request.field, smoothing_);
+    const ScoreField& seen = smoothed ? static_cast<const ScoreField&>(*smoothed) : request.field;
+    Ipopt::SmartPtr<SafetyNlp> nlp = new SafetyNlp(guidance, seen, settings, start);
     Ipopt::ApplicationReturnStatus status;
     {
       const std::lock_guard<std::mutex> lock(ipopt_mutex());  // MUMPS is not thread-safe
@@ -226,6 +237,7 @@ class IpoptRefiner final : public Refiner {
   Logger logger_;
   SafetyNlpSettings settings_;
   double min_forward_ = 0.0;
+  double smoothing_ = 0.0;
   bool start_guidance_ = true, start_stop_ = true;
   bool warm_start_ = true;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;

@@ -23,6 +23,7 @@
 #include "scaling_objective.h"
 #include "scaling_problem.h"
 #include "scaling_tnlp.h"
+#include "smoothed_score_field.h"
 
 namespace saferpath::refiner {
 namespace {
@@ -65,6 +66,11 @@ class ScalingNlpRefiner final : public Refiner {
               "independent tube check; the first that passes is the answer")
         .range(1, 1000);
     s.add_bool("warm_start", true, "Start from the previous frame's solution");
+    s.add_double("field_smoothing", 0.0,
+                 "Gaussian smoothing sigma of the score field the solver sees (a gradient across the clipped "
+                 "field's plateaus); answers are checked on the unsmoothed field (0 = none)")
+        .unit("m")
+        .range(0.0, 1.0);
     add_scaling_objective_parameters(s);
     return s;
   }
@@ -79,7 +85,8 @@ class ScalingNlpRefiner final : public Refiner {
         tolerance_(p.get_double("tolerance")),
         step_(p.get_double("difference_step")),
         keep_(static_cast<int>(p.get_int("verify_candidates"))),
-        warm_start_(p.get_bool("warm_start")) {
+        warm_start_(p.get_bool("warm_start")),
+        smoothing_(p.get_double("field_smoothing")) {
     const std::vector<double>& b = p.get_doubles("scale_bounds");
     if (!(b[0] < b[1]) || !(b[2] < b[3])) p.fail("scale_bounds", "each minimum must be below its maximum");
     if (!(b[0] <= 1.0 && 1.0 <= b[1] && b[2] <= 1.0 && 1.0 <= b[3]))
@@ -104,7 +111,10 @@ class ScalingNlpRefiner final : public Refiner {
   void reset() override { previous_.reset(); }
 
   Refinement refine(const RefinementRequest& request) override {
-    ScalingObjective objective(request.guidance, request.field, objective_, &workspace_);
+    std::optional<SmoothedScoreField> smoothed;
+    if (smoothing_ > 0) smoothed.emplace(request.field, smoothing_);
+    const ScoreField& seen = smoothed ? static_cast<const ScoreField&>(*smoothed) : request.field;
+    ScalingObjective objective(request.guidance, seen, objective_, &workspace_);
     ScalingProblem problem(objective, step_, keep_);
     // The forward reach as a bound on w_x, where the search can see it.
     std::array<double, 4> bounds = bounds_;
@@ -208,6 +218,7 @@ class ScalingNlpRefiner final : public Refiner {
   double max_time_, tolerance_, step_;
   int keep_;
   bool warm_start_;
+  double smoothing_;
   std::array<double, 4> bounds_{};
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
   std::optional<std::array<double, 2>> previous_;
