@@ -41,6 +41,19 @@ void add_scaling_objective_parameters(ParameterSchema& s) {
                 "Box bounds [w_x min, w_x max, w_y min, w_y max]; w_x >= 0.2 keeps a 'feasible' answer from being a "
                 "trajectory shrunk to a standstill, which would never trigger the emergency indicator")
       .length(4, 4);
+  add_forward_reach_parameters(s);
+  add_tube_parameters(s);
+}
+
+void add_field_smoothing_parameter(ParameterSchema& s) {
+  s.add_double("field_smoothing", 0.0,
+               "Gaussian smoothing sigma of the score field the solver sees (a gradient across the clipped field's "
+               "plateaus, SmoothedScoreField); answers are checked on the unsmoothed field (0 = none)")
+      .unit("m")
+      .range(0.0, 1.0);
+}
+
+void add_forward_reach_parameters(ParameterSchema& s) {
   s.add_double("min_forward_length", 0.0,
                "A feasible refinement reaches at least this far forward (or as far as the guidance, if less); "
                "with min_forward_from: blind_zone, this far beyond the nearest floor the camera sees (0 = no demand)")
@@ -49,7 +62,6 @@ void add_scaling_objective_parameters(ParameterSchema& s) {
   s.add_enum("min_forward_from", "robot", {"robot", "blind_zone"},
              "robot: min_forward_length from the robot; blind_zone: from the nearest floor the camera sees, so "
              "a refinement never lies only in floor the camera cannot see");
-  add_tube_parameters(s);
 }
 
 double minimum_forward_length(const Parameters& p, const RobotDescription& robot) {

@@ -14,6 +14,13 @@ void add_scaling_objective_parameters(ParameterSchema& schema);
 // Reads them back; the tube width defaults to the robot width plus 2 tube_margin (tube_width: 0).
 ScalingObjectiveSettings scaling_objective_settings(const Parameters& parameters, const RobotDescription& robot);
 
+// Adds field_smoothing (m; 0 = none), for the gradient-based refiners (smoothed_score_field.h).
+void add_field_smoothing_parameter(ParameterSchema& schema);
+
+// Adds min_forward_length and min_forward_from (part of the objective's parameters; alone for
+// refiners with another objective).
+void add_forward_reach_parameters(ParameterSchema& schema);
+
 // The forward reach a feasible refinement needs (min_forward_length, measured from the robot or
 // beyond the camera's blind zone as min_forward_from says); 0 = none.
 double minimum_forward_length(const Parameters& parameters, const RobotDescription& robot);

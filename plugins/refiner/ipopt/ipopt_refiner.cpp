@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "objective_parameters.h"
+#include "refiner_ipopt.h"
 #include "safety_nlp.h"
 #include "smoothed_score_field.h"
 #include "saferpath/ipopt_lock.h"
@@ -43,24 +44,14 @@ class IpoptRefiner final : public Refiner {
               "first (final point, then by cost) that passes the independent tube check is the answer (0 = the "
               "final point only, when it converged or stopped at a limit meeting every constraint)")
         .range(0, 1000);
-    s.add_double("min_forward_length", 0.0,
-                 "The last state must reach this far forward (or as far as the guidance, if less), as mp_sves's "
-                 "feasibility demands; with min_forward_from: blind_zone, beyond the nearest visible floor")
-        .unit("m")
-        .range(0.0, 100.0);
-    s.add_enum("min_forward_from", "robot", {"robot", "blind_zone"},
-               "robot: min_forward_length from the robot; blind_zone: from the nearest floor the camera sees");
-    s.add_double("field_smoothing", 0.0,
-                 "Gaussian smoothing sigma of the score field the NLP sees (a gradient across the clipped field's "
-                 "plateaus); answers are checked on the unsmoothed field (0 = none)")
-        .unit("m")
-        .range(0.0, 1.0);
+    add_forward_reach_parameters(s);  // as mp_sves: here a constraint on the last state
+    add_field_smoothing_parameter(s);
     add_tube_parameters(s);
     return s;
   }
 
   IpoptRefiner(const Parameters& p, const PluginContext& context)
-      : robot_(*context.robot), logger_(context.logger), app_(IpoptApplicationFactory()) {
+      : robot_(*context.robot), logger_(context.logger) {
     const std::vector<double>& q = p.get_doubles("tracking_weights");
     settings_.q_x = q[0];
     settings_.q_y = q[1];
@@ -80,19 +71,11 @@ class IpoptRefiner final : public Refiner {
     settings_.v_max = robot_.max_linear_velocity;
     settings_.w_max = robot_.max_angular_velocity;
     warm_start_ = p.get_bool("warm_start");
+    app_ = make_refiner_ipopt(static_cast<int>(p.get_int("max_iterations")), p.get_double("tolerance"),
+                              context.time_limits == TimeLimits::kEnforced ? p.get_double("max_cpu_time") : 0.0);
     Ipopt::OptionsList& o = *app_->Options();
-    o.SetStringValue("sb", "yes");  // no banner on stdout
-    o.SetIntegerValue("print_level", 0);
-    o.SetStringValue("linear_solver", "mumps");
-    o.SetStringValue("hessian_approximation", "limited-memory");
-    o.SetIntegerValue("max_iter", static_cast<int>(p.get_int("max_iterations")));
-    if (context.time_limits == TimeLimits::kEnforced) o.SetNumericValue("max_cpu_time", p.get_double("max_cpu_time"));
-    o.SetNumericValue("tol", p.get_double("tolerance"));
-    o.SetStringValue("mu_strategy", "adaptive");
     o.SetNumericValue("acceptable_tol", 1e-2);  // the score field is only piecewise smooth
     o.SetIntegerValue("acceptable_iter", 10);
-    if (app_->Initialize("") != Ipopt::Solve_Succeeded)  // "": never read ./ipopt.opt
-      throw std::runtime_error("Ipopt failed to initialise");
   }
 
   void reset() override { previous_.clear(); }

@@ -8,6 +8,7 @@
 #include "saferpath/refiner.h"
 #include "saferpath/tube.h"
 #include "scaling_objective.h"
+#include "scaling_verification.h"
 #include "sves_optimizer.h"
 
 namespace saferpath::refiner {
@@ -79,24 +80,16 @@ class MpSvesRefiner final : public Refiner {
     out.trajectory = request.guidance;
     out.parameters = {r.best.x(), r.best.y()};
     out.cost = r.cost;
-    std::int64_t checked = 0;
-    int rejected = 0;
-    for (const SvesCandidate& c : r.feasible_candidates) {
-      Trajectory candidate = objective.trajectory(c.w.x(), c.w.y());
-      if (verify_) {
-        const TubeCheck check = check_tube(candidate, request.field, objective_.tube.width, objective_.threshold,
-                                           0.02, 5, objective_.tube.first_pose);
-        checked += static_cast<std::int64_t>(check.points);
-        if (!check.safe) {
-          ++rejected;
-          continue;
-        }
-      }
-      out.trajectory = std::move(candidate);
+    std::vector<ScalingChoice> choices;
+    for (const SvesCandidate& c : r.feasible_candidates) choices.push_back({c.w.x(), c.w.y(), c.cost});
+    VerifiedScaling verified = first_verified(objective, choices, request.field, verify_);
+    const std::int64_t checked = verified.checked_points;
+    const int rejected = verified.rejected;
+    if (verified.found) {
+      out.trajectory = std::move(verified.trajectory);
       out.feasible = true;
-      out.cost = c.cost;
-      out.parameters = {c.w.x(), c.w.y()};
-      break;
+      out.cost = verified.choice.cost;
+      out.parameters = {verified.choice.w_x, verified.choice.w_y};
     }
     out.evaluations = objective.lookups() + checked;
     if (out.feasible) {

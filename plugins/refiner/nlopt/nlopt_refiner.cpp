@@ -18,6 +18,7 @@
 #include "saferpath/refiner.h"
 #include "saferpath/tube.h"
 #include "scaling_objective.h"
+#include "scaling_verification.h"
 
 namespace saferpath::refiner {
 namespace {
@@ -128,23 +129,16 @@ class NloptRefiner final : public Refiner {
     out.iterations = state.evaluations;
     out.cost = std::isfinite(value) ? value : 0.0;
     out.parameters = {x[0], x[1]};
-    std::int64_t checked = 0;
-    if (state.best_feasible) {
-      const auto& [w, cost] = *state.best_feasible;
-      Trajectory candidate = objective.trajectory(w[0], w[1]);
-      bool ok = true;
-      if (verify_) {
-        const TubeCheck check = check_tube(candidate, request.field, objective_.tube.width, objective_.threshold,
-                                           0.02, 5, objective_.tube.first_pose);
-        checked = static_cast<std::int64_t>(check.points);
-        ok = check.safe;
-      }
-      if (ok) {
-        out.trajectory = std::move(candidate);
-        out.feasible = true;
-        out.cost = cost;
-        out.parameters = {w[0], w[1]};
-      }
+    std::vector<ScalingChoice> choices;
+    if (state.best_feasible) choices.push_back({state.best_feasible->first[0], state.best_feasible->first[1],
+                                                state.best_feasible->second});
+    VerifiedScaling verified = first_verified(objective, choices, request.field, verify_);
+    const std::int64_t checked = verified.checked_points;
+    if (verified.found) {
+      out.trajectory = std::move(verified.trajectory);
+      out.feasible = true;
+      out.cost = verified.choice.cost;
+      out.parameters = {verified.choice.w_x, verified.choice.w_y};
     }
     out.evaluations = objective.lookups() + checked;
     out.status = out.feasible ? "feasible" : "infeasible";

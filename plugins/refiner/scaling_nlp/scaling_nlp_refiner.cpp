@@ -16,6 +16,7 @@
 #include <nlopt.hpp>
 
 #include "objective_parameters.h"
+#include "refiner_ipopt.h"
 #include "saferpath/ipopt_lock.h"
 #include "saferpath/plugin.h"
 #include "saferpath/refiner.h"
@@ -23,6 +24,7 @@
 #include "scaling_objective.h"
 #include "scaling_problem.h"
 #include "scaling_tnlp.h"
+#include "scaling_verification.h"
 #include "smoothed_score_field.h"
 
 namespace saferpath::refiner {
@@ -66,11 +68,7 @@ class ScalingNlpRefiner final : public Refiner {
               "independent tube check; the first that passes is the answer")
         .range(1, 1000);
     s.add_bool("warm_start", true, "Start from the previous frame's solution");
-    s.add_double("field_smoothing", 0.0,
-                 "Gaussian smoothing sigma of the score field the solver sees (a gradient across the clipped "
-                 "field's plateaus); answers are checked on the unsmoothed field (0 = none)")
-        .unit("m")
-        .range(0.0, 1.0);
+    add_field_smoothing_parameter(s);
     add_scaling_objective_parameters(s);
     return s;
   }
@@ -92,20 +90,7 @@ class ScalingNlpRefiner final : public Refiner {
     if (!(b[0] <= 1.0 && 1.0 <= b[1] && b[2] <= 1.0 && 1.0 <= b[3]))
       p.fail("scale_bounds", "must contain W = I (the guidance itself)");
     bounds_ = {b[0], b[1], b[2], b[3]};
-    if (ipopt_) {
-      app_ = IpoptApplicationFactory();
-      Ipopt::OptionsList& o = *app_->Options();
-      o.SetStringValue("sb", "yes");  // no banner on stdout
-      o.SetIntegerValue("print_level", 0);
-      o.SetStringValue("linear_solver", "mumps");
-      o.SetStringValue("hessian_approximation", "limited-memory");
-      o.SetIntegerValue("max_iter", max_iterations_);
-      if (max_time_ > 0) o.SetNumericValue("max_cpu_time", max_time_);
-      o.SetNumericValue("tol", tolerance_);
-      o.SetStringValue("mu_strategy", "adaptive");
-      if (app_->Initialize("") != Ipopt::Solve_Succeeded)  // "": never read ./ipopt.opt
-        throw std::runtime_error("Ipopt failed to initialise");
-    }
+    if (ipopt_) app_ = make_refiner_ipopt(max_iterations_, tolerance_, max_time_);
   }
 
   void reset() override { previous_.reset(); }
@@ -128,23 +113,18 @@ class ScalingNlpRefiner final : public Refiner {
       if (!solver_messages.empty()) solver_messages += ", ";
       solver_messages += message;
     }
-    std::int64_t checked = 0;
-    int rejected = 0;
-    for (const ScalingCandidate& c : problem.candidates()) {
-      Trajectory candidate = objective.trajectory(c.w[0], c.w[1]);
-      const TubeCheck check = check_tube(candidate, request.field, objective_.tube.width, objective_.threshold, 0.02, 5,
-                                         objective_.tube.first_pose);
-      checked += static_cast<std::int64_t>(check.points);
-      if (!check.safe) {
-        ++rejected;
-        continue;
-      }
-      out.trajectory = std::move(candidate);
+    std::vector<ScalingChoice> choices;
+    for (const ScalingCandidate& c : problem.candidates()) choices.push_back({c.w[0], c.w[1], c.cost});
+    // Checked on the field as mapped, not the smoothed one the solver saw.
+    VerifiedScaling verified = first_verified(objective, choices, request.field);
+    const std::int64_t checked = verified.checked_points;
+    const int rejected = verified.rejected;
+    if (verified.found) {
+      out.trajectory = std::move(verified.trajectory);
       out.feasible = true;
       out.status = "feasible";
-      out.cost = c.cost;
-      out.parameters = {c.w[0], c.w[1]};
-      break;
+      out.cost = verified.choice.cost;
+      out.parameters = {verified.choice.w_x, verified.choice.w_y};
     }
     out.evaluations = objective.lookups() + checked;
     if (out.iterations == 0) out.iterations = problem.evaluations();
