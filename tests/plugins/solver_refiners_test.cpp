@@ -142,12 +142,14 @@ TEST_P(SolverRefiners, AlreadySafeGuidanceIsKept) {
   }
 }
 
-TEST_P(SolverRefiners, ScalingNlpFindsTheNearestFeasibleScaling) {
+// The scaling_nlp solvers alone (a suite of its own: TEST_F and TEST_P may not share a suite).
+class ScalingNlpRefiner : public SolverRefiners {};
+
+TEST_F(ScalingNlpRefiner, FindsTheNearestFeasibleScaling) {
   // The gradient solvers of J(W) (scaling_nlp) with the safety reward off, on an unclipped
   // half plane (score linear in y over the whole problem): the answer is the feasible scaling
   // nearest to the guidance. Golden value: a brute-force grid over W with the dense
   // independent check, computed here (tracking cost 100 dx^2 + 100 dy^2 + 50 dtheta^2).
-  if (GetParam().find("scaling_nlp") == std::string::npos) GTEST_SKIP() << "scaling_nlp only";
   const test::HalfPlaneField field(-1.0, 5.0);
   const Trajectory guidance = curving_right();
   const auto tracking = [&](double wx, double wy, Trajectory* scaled) {
@@ -171,13 +173,15 @@ TEST_P(SolverRefiners, ScalingNlpFindsTheNearestFeasibleScaling) {
       if (c < best && check_tube(t, field, 0.3, -0.08).safe) best = c;
     }
   ASSERT_LT(best, 1e17);
-  std::string yaml = GetParam();
-  yaml.insert(yaml.size() - 1, ", safety_weight: 0, search_margin: 0, max_iterations: 200");
-  const Refinement out = make(yaml)->refine({guidance, field, state_});
-  ASSERT_TRUE(out.feasible) << out.brief_report();
-  EXPECT_TRUE(check_tube(out.trajectory, field, 0.3, -0.08).safe);
-  EXPECT_LE(tracking(out.parameters[0], out.parameters[1], nullptr), best * 1.03)
-      << out.brief_report() << " grid optimum " << best;
+  for (const char* solver : {"ipopt", "slsqp"}) {
+    const std::string yaml = std::string("{plugin: scaling_nlp, solver: ") + solver +
+                             ", safety_weight: 0, search_margin: 0, max_iterations: 200}";
+    const Refinement out = make(yaml)->refine({guidance, field, state_});
+    ASSERT_TRUE(out.feasible) << solver << ": " << out.brief_report();
+    EXPECT_TRUE(check_tube(out.trajectory, field, 0.3, -0.08).safe) << solver;
+    EXPECT_LE(tracking(out.parameters[0], out.parameters[1], nullptr), best * 1.03)
+        << solver << ": " << out.brief_report() << " grid optimum " << best;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, SolverRefiners,
