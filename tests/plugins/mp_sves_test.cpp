@@ -8,6 +8,7 @@
 
 #include "../support/plugin_factory.h"
 #include "analytic_fields.h"
+#include "scaling_reference.h"
 #include "saferpath/config_validation.h"
 #include "saferpath/plugin_registry.h"
 #include "saferpath/refiner.h"
@@ -49,21 +50,7 @@ class MpSves : public ::testing::Test {
 };
 PluginRegistry* MpSves::registry_ = nullptr;
 
-// Tracking cost sum_k 100 dx^2 + 100 dy^2 + 50 dtheta^2 of W = diag(wx, wy), computed here
-// independently of the refiner's objective code.
-double tracking_cost(const Trajectory& guidance, double wx, double wy, Trajectory* scaled = nullptr) {
-  std::vector<Point2> p;
-  for (const Pose2& q : guidance.poses) p.push_back({wx * q.x, wy * q.y});
-  const Trajectory t = Trajectory::from_points(p, guidance.dt, Frame::kRobot);
-  double c = 0;
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    const double dx = t.poses[k].x - guidance.poses[k].x, dy = t.poses[k].y - guidance.poses[k].y;
-    const double dth = wrap_angle(t.poses[k].theta - guidance.poses[k].theta);
-    c += 100 * dx * dx + 100 * dy * dy + 50 * dth * dth;
-  }
-  if (scaled) *scaled = t;
-  return c;
-}
+using test::scaling_tracking_cost;
 
 TEST_F(MpSves, HalfPlaneObstacleGivesTheNearestFeasibleScaling) {
   // Obstacle where y < -0.5; the guidance ends at y = -2.0. With the safety reward off
@@ -72,20 +59,14 @@ TEST_F(MpSves, HalfPlaneObstacleGivesTheNearestFeasibleScaling) {
   const test::HalfPlaneField field(-0.5, 0.5);
   const Trajectory guidance = curving_right();
   EXPECT_FALSE(check_tube(guidance, field, 0.3, -0.08).safe);  // the guidance itself is not safe
-  double best = 1e18;
-  for (double wx = 0.5; wx <= 1.5; wx += 0.01)
-    for (double wy = 0.0; wy <= 0.3; wy += 0.002) {
-      Trajectory t;
-      const double c = tracking_cost(guidance, wx, wy, &t);
-      if (c < best && check_tube(t, field, 0.3, -0.08).safe) best = c;
-    }
+  const double best = test::nearest_feasible_scaling(guidance, field);
   ASSERT_LT(best, 1e17);
 
   auto r = make("{plugin: mp_sves, samples: 64, iterations: 20, safety_weight: 0, search_margin: 0}");
   const Refinement out = run(*r, guidance, field);
   ASSERT_TRUE(out.feasible) << out.brief_report();
   EXPECT_TRUE(check_tube(out.trajectory, field, 0.3, -0.08).safe);
-  const double found = tracking_cost(guidance, out.parameters[0], out.parameters[1]);
+  const double found = scaling_tracking_cost(guidance, out.parameters[0], out.parameters[1]);
   EXPECT_LE(found, best * 1.03) << out.brief_report() << " grid optimum " << best;
   EXPECT_EQ(out.trajectory.frame, Frame::kRobot);
   EXPECT_GT(out.evaluations, 0);
@@ -98,24 +79,15 @@ TEST_F(MpSves, SafetyRewardTradesClosenessForClearance) {
   // lower (safer) worst tube score.
   const test::HalfPlaneField field(-0.5, 0.5);
   const Trajectory guidance = curving_right();
-  double nearest_cost = 1e18;
   Trajectory nearest;
-  for (double wx = 0.5; wx <= 1.5; wx += 0.01)
-    for (double wy = 0.0; wy <= 0.3; wy += 0.002) {
-      Trajectory t;
-      const double c = tracking_cost(guidance, wx, wy, &t);
-      if (c < nearest_cost && check_tube(t, field, 0.3, -0.08).safe) {
-        nearest_cost = c;
-        nearest = t;
-      }
-    }
+  const double nearest_cost = test::nearest_feasible_scaling(guidance, field, &nearest);
   ASSERT_LT(nearest_cost, 1e17);
   auto r = make("{plugin: mp_sves}");
   const Refinement out = run(*r, guidance, field);
   ASSERT_TRUE(out.feasible) << out.brief_report();
   const TubeCheck chosen = check_tube(out.trajectory, field, 0.3, -0.08);
   EXPECT_TRUE(chosen.safe);
-  const double chosen_cost = tracking_cost(guidance, out.parameters[0], out.parameters[1]);
+  const double chosen_cost = scaling_tracking_cost(guidance, out.parameters[0], out.parameters[1]);
   EXPECT_GT(chosen_cost, 1.05 * nearest_cost) << out.brief_report();  // less close
   const double nearest_worst = check_tube(nearest, field, 0.3, -0.08).max_score;
   EXPECT_LT(chosen.max_score, nearest_worst - 0.05) << "nearest " << nearest_worst;  // more clearance

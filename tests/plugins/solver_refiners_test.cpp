@@ -6,6 +6,7 @@
 
 #include "../support/plugin_factory.h"
 #include "analytic_fields.h"
+#include "scaling_reference.h"
 #include "saferpath/config_validation.h"
 #include "saferpath/plugin_registry.h"
 #include "saferpath/refiner.h"
@@ -152,26 +153,7 @@ TEST_F(ScalingNlpRefiner, FindsTheNearestFeasibleScaling) {
   // independent check, computed here (tracking cost 100 dx^2 + 100 dy^2 + 50 dtheta^2).
   const test::HalfPlaneField field(-1.0, 5.0);
   const Trajectory guidance = curving_right();
-  const auto tracking = [&](double wx, double wy, Trajectory* scaled) {
-    std::vector<Point2> p;
-    for (const Pose2& q : guidance.poses) p.push_back({wx * q.x, wy * q.y});
-    const Trajectory t = Trajectory::from_points(p, guidance.dt, Frame::kRobot);
-    double c = 0;
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      const double dx = t.poses[k].x - guidance.poses[k].x, dy = t.poses[k].y - guidance.poses[k].y;
-      const double dth = wrap_angle(t.poses[k].theta - guidance.poses[k].theta);
-      c += 100 * dx * dx + 100 * dy * dy + 50 * dth * dth;
-    }
-    if (scaled) *scaled = t;
-    return c;
-  };
-  double best = 1e18;
-  for (double wx = 0.5; wx <= 1.5; wx += 0.01)
-    for (double wy = 0.0; wy <= 0.3; wy += 0.002) {
-      Trajectory t;
-      const double c = tracking(wx, wy, &t);
-      if (c < best && check_tube(t, field, 0.3, -0.08).safe) best = c;
-    }
+  const double best = test::nearest_feasible_scaling(guidance, field);
   ASSERT_LT(best, 1e17);
   for (const char* solver : {"ipopt", "slsqp"}) {
     const std::string yaml = std::string("{plugin: scaling_nlp, solver: ") + solver +
@@ -179,7 +161,7 @@ TEST_F(ScalingNlpRefiner, FindsTheNearestFeasibleScaling) {
     const Refinement out = make(yaml)->refine({guidance, field, state_});
     ASSERT_TRUE(out.feasible) << solver << ": " << out.brief_report();
     EXPECT_TRUE(check_tube(out.trajectory, field, 0.3, -0.08).safe) << solver;
-    EXPECT_LE(tracking(out.parameters[0], out.parameters[1], nullptr), best * 1.03)
+    EXPECT_LE(test::scaling_tracking_cost(guidance, out.parameters[0], out.parameters[1]), best * 1.03)
         << solver << ": " << out.brief_report() << " grid optimum " << best;
   }
 }
