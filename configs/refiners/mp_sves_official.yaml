@@ -1,4 +1,4 @@
-# MP-SVES as the official SaferPath code runs it (REFERENCE §C): one Gaussian (P = 1) and no
+# MP-SVES as the official SaferPath code runs it (docs/official-code.md §C): one Gaussian (P = 1) and no
 # Stein repulsion (gamma = 0), K = 100 samples, N = 10 iterations, eta = 0.7, initial sigma 0.2,
 # adaptive temperature max(0.02, range(J) / 10), the best feasible sample of the last
 # iteration, no warm start, the official weights (Q = diag(100, 100, 50), MAP_WEIGHT 50,

@@ -4,7 +4,7 @@
 # must guess that blind floor from the nearest one it sees (docs/algorithms.md, near-floor rule);
 # pitched, the blind floor ends at 0.47 m. Measured on unseen_obstacles_b (16 paired trials,
 # SaferPath, route guidance): level 31 % success, pitched 69 %. The official code ignores its
-# configured pitch_angle (REFERENCE.md, section H), so the level mount is not evidence of a
+# configured pitch_angle (docs/official-code.md §D and §H), so the level mount is not evidence of a
 # level camera on the paper's robots.
 extends: turtlebot3.yaml
 name: turtlebot3_pitched

@@ -10,7 +10,7 @@
 
 namespace saferpath::models {
 
-// Upstream defaults of one model (REFERENCE §G.1).
+// Upstream defaults of one model (docs/official-code.md §G.1).
 struct ModelDefaults {
   int image_width = 85;
   int image_height = 64;

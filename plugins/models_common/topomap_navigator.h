@@ -1,6 +1,6 @@
 #pragma once
 // Localisation on a topological map and the choice of the subgoal, as upstream navigate.py
-// does it (REFERENCE §A.3 / §G.7; docs/algorithms.md, "Topological map").
+// does it (docs/official-code.md §A.3 / §G.7; docs/algorithms.md, "Topological map").
 
 #include <cstddef>
 #include <cstdint>

@@ -88,7 +88,7 @@ TEST(CameraModel, PixelsAboveTheHorizonHaveNoGroundPoint) {
 }
 
 TEST(CameraModel, OfficialTurtlebotGeometry) {
-  // REFERENCE §D.6: fy = 91.1, h = 0.5, cy = 48.5, no pitch: a floor point 2 m ahead lands at
+  // docs/official-code.md §D.6: fy = 91.1, h = 0.5, cy = 48.5, no pitch: a floor point 2 m ahead lands at
   // v = cy + fy * h / 2 = 71.275; 1.5 m at 78.87.
   CameraModel::Intrinsics k{51.3, 91.1, 48.3, 48.5, {}, 96, 96};
   CameraModel::Mount m{0.5, 0.0, 0.0, 0.0};

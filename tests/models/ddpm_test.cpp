@@ -1,4 +1,4 @@
-// NoMaD's DDPM sampler: the schedule against REFERENCE §G.5's table, single steps and a whole
+// NoMaD's DDPM sampler: the schedule against docs/official-code.md §G.5's table, single steps and a whole
 // run against hand computations.
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 namespace saferpath::nomad {
 namespace {
 
-// REFERENCE §G.5: t, beta_t, alpha-bar_t, coef x0, coef x_t, sigma_t (6 decimals).
+// docs/official-code.md §G.5: t, beta_t, alpha-bar_t, coef x0, coef x_t, sigma_t (6 decimals).
 constexpr double kTable[10][6] = {
     {9, 0.999000, 0.000024, 0.155064, 0.030862, 0.987399}, {8, 0.743829, 0.024092, 0.233740, 0.469853, 0.830970},
     {7, 0.536998, 0.094046, 0.267143, 0.598518, 0.687273}, {6, 0.404003, 0.203121, 0.295971, 0.638617, 0.578098},
@@ -80,7 +80,7 @@ class ScriptedNoise final : public GaussianSource {
 };
 
 TEST(Ddpm, FullRunMatchesAHandComputationWithTheTableCoefficients) {
-  // The same recursion written out with REFERENCE's 6-decimal table (not the schedule code).
+  // The same recursion written out with docs/official-code.md §G.5's 6-decimal table (not the schedule code).
   const std::vector<float> x_init{0.8f, -1.3f, 0.05f};
   std::vector<double> expected(x_init.begin(), x_init.end());
   int call = 0;

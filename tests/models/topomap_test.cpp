@@ -1,4 +1,4 @@
-// Topological-map localisation and subgoal choice (upstream rules, REFERENCE §A.3 / §G.7) on a
+// Topological-map localisation and subgoal choice (upstream rules, docs/official-code.md §A.3 / §G.7) on a
 // scripted distance model, and the topomap folder's error cases.
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 """Explicit multi-head attention and a pre-norm transformer encoder layer that OpenCV 4.6 imports.
 
 torch 1.13's nn.MultiheadAttention exports its packed in-projection as unflatten/unsqueeze/
-transpose/squeeze followed by Gather, which OpenCV 4.6 rejects (MODELS.md row 2), and its fused
+transpose/squeeze followed by Gather, which OpenCV 4.6 rejects (docs/models.md §7 row 2), and its fused
 fast path cannot be exported under no_grad (row 20). Here q, k and v are Linear layers on slices of
 the same packed weight, the scores are a 4-D MatMul, and masking is an additive float bias.
 """

@@ -30,7 +30,7 @@ FULL = {
     "depth_anything_v2": {"encoder": "vits", "input_hw": [518, 518]},
 }
 
-# Reduced-width test networks: same operator types and tensor interfaces (MODELS.md "xtiny").
+# Reduced-width test networks: same operator types and tensor interfaces (docs/models.md "xtiny").
 XTINY_EFFNET = {"blocks": (BlockSpec(3, 1, 1, 8, 8, 1), BlockSpec(5, 2, 2, 8, 16, 2)), "stem": 8, "head": 16}
 XTINY = {
     "gnm": dict(FULL["gnm"], obs_encoding_size=8, goal_encoding_size=8),

@@ -1,4 +1,4 @@
-"""NoMaD's DDPM sampler and action post-processing, written from REFERENCE §G.5/§G.6 (float64).
+"""NoMaD's DDPM sampler and action post-processing, written from docs/official-code.md §G.5/§G.6 (float64).
 
 diffusers DDPMScheduler(num_train_timesteps=10, beta_schedule="squaredcos_cap_v2", clip_sample=True,
 prediction_type="epsilon", variance_type="fixed_small"), 10 inference steps t = 9..0:

@@ -2,7 +2,7 @@
 
 use_bn False and use_clstoken False, as every released relative-depth model. Bilinear resizes use
 align_corners=True with explicit output sizes. The output (B, H, W) is ReLU'd relative inverse depth;
-the channel axis is removed with a reshape (no Squeeze, MODELS.md row 10).
+the channel axis is removed with a reshape (no Squeeze, docs/models.md §7 row 10).
 """
 
 from typing import Sequence
@@ -13,7 +13,7 @@ import torch.nn.functional as F
 
 from .dinov2 import PATCH, DinoVisionTransformer
 
-# Variants as Depth-Anything-V2 configures them (REFERENCE §B.1): (embed, depth, heads, layers, features, out_channels).
+# Variants as Depth-Anything-V2 configures them (docs/official-code.md §B.1): (embed, depth, heads, layers, features, out_channels).
 VARIANTS = {
     "vits": (384, 12, 6, (2, 5, 8, 11), 64, (48, 96, 192, 384)),
     "vitb": (768, 12, 12, (2, 5, 8, 11), 128, (96, 192, 384, 768)),

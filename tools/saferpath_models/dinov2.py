@@ -2,7 +2,7 @@
 
 Patch size 14, pre-norm blocks with LayerScale (init 1.0), LayerNorm eps 1e-6, exact GELU MLP,
 intermediate outputs normalised by the final norm with the class token dropped. Export-safe form
-(MODELS.md rows 5, 13, 17): the class token is ``tokens[:, :1] * 0 + cls_token`` (no Expand), the
+(docs/models.md §7 rows 5, 13, 17): the class token is ``tokens[:, :1] * 0 + cls_token`` (no Expand), the
 LayerNorms and LayerScales work on 2-D views, and the position embedding is interpolated once, at
 export time, for the fixed input size (no bicubic Resize in the graph). Parameter names follow
 upstream (cls_token, pos_embed, mask_token, patch_embed.proj, blocks.i.{norm1,attn.qkv,attn.proj,

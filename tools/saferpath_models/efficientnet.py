@@ -1,6 +1,6 @@
 """EfficientNet as built by ``efficientnet_pytorch``'s ``EfficientNet.from_name``, width-parameterised.
 
-Facts reproduced (REFERENCE §G.3): TF-style static "SAME" padding computed for a 224x224 input
+Facts reproduced (docs/official-code.md §G.3): TF-style static "SAME" padding computed for a 224x224 input
 whatever the real input size (ZeroPad2d before each conv, asymmetric for stride 2), swish
 activations, squeeze-excitation with max(1, int(in * ratio)) channels, BatchNorm eps 1e-3 (or
 GroupNorm, for NoMaD), identity skip when stride 1 and in == out. Parameter names follow

@@ -2,7 +2,7 @@
 
 The encoder is ViNT's token scheme with GroupNorm EfficientNets and a goal mask (1 = goal token
 ignored, 0 = goal used), followed by a masked average over the tokens. Export-safe form
-(MODELS.md rows 3, 4, 14): the mask is a float input (B,); the attention bias is
+(docs/models.md §7 rows 3, 4, 14): the mask is a float input (B,); the attention bias is
 ``MatMul(mask (B,1), const (1, H*S*S))`` reshaped to (B, H, S, S) with -1e9 on the goal key; the
 pooling weights (divided by S) are ``mask @ const + const`` and the pooling is a (B,1,S) x (B,S,D)
 MatMul (OpenCV 4.6 drops a scalar Mul that follows that MatMul, so the 1/S is in the weights). The

@@ -15,7 +15,7 @@ def fold_identity_initializers(model: onnx.ModelProto) -> int:
     """Replaces each ``Identity`` node fed by an initialiser with a copy of that initialiser.
 
     torch de-duplicates bit-identical parameters into one initialiser plus Identity nodes, which
-    OpenCV 4.6 cannot import (MODELS.md row 18). Returns the number of nodes folded.
+    OpenCV 4.6 cannot import (docs/models.md §7 row 18). Returns the number of nodes folded.
     """
     graph = model.graph
     inits = {i.name: i for i in graph.initializer}
@@ -35,7 +35,7 @@ def export(module: torch.nn.Module, args: Sequence[torch.Tensor], input_names: S
     """Exports ``module(*args)`` with fixed shapes to ``path`` and returns the checked model.
 
     opset 11, do_constant_folding=True, eval mode, grad enabled (the fused transformer fast path
-    cannot be exported under no_grad, MODELS.md row 20). Post-pass: fold_identity_initializers.
+    cannot be exported under no_grad, docs/models.md §7 row 20). Post-pass: fold_identity_initializers.
     """
     buffer = io.BytesIO()
     with warnings.catch_warnings():

@@ -2,7 +2,7 @@
 
 Each class keeps the parameters (and parameter names) of the module it replaces and has two
 forward paths: the export-safe one (default) and the upstream formulation (``reference``), which
-``reference_mode`` switches on for a whole model. The rewrites follow shared/docs/MODELS.md:
+``reference_mode`` switches on for a whole model. The rewrites follow docs/models.md §7:
 
 - ReLU6 exports to ``Clip`` with min/max inputs, which OpenCV 4.6 cannot import: relu(x) - relu(x-6).
 - LayerNorm exports (opset < 17) to Sub/Mul/Add that broadcast a (C,) vector over 3-D tokens, which

@@ -2,7 +2,7 @@
 
 Upstream parameter names (diffusion_step_encoder.1/.3, down_modules.i.j, mid_modules.i,
 up_modules.i.j, final_conv.0/.1, blocks.k.block.0/.1, cond_encoder.1, residual_conv, conv).
-Export-safe form (MODELS.md rows 11, 14, 16): the timestep (1,) is broadcast to the batch and
+Export-safe form (docs/models.md §7 rows 11, 14, 16): the timestep (1,) is broadcast to the batch and
 multiplied by the frequencies as MatMuls against constants; the FiLM bias is broadcast over time as
 ``embed (B,C,1) @ ones (1,T)``; ConvTranspose1d runs as conv_transpose2d on a (B,C,1,T) view.
 """

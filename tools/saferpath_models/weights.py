@@ -30,7 +30,7 @@ def randomize_(model: nn.Module, generator: torch.Generator) -> None:
     not collapse to a constant output; every other parameter gets a small perturbation (so no two
     parameters are bit-identical); random norm statistics and affines, random LayerScales; for
     Depth-Anything-V2 a last conv with bias 0.5 and positive weights so that the final ReLU neither
-    zeroes nor flattens the depth map (cf. MODELS.md "Random weights"). BatchNorm statistics are best
+    zeroes nor flattens the depth map (cf. docs/models.md "Random weights"). BatchNorm statistics are best
     set afterwards from data with ``calibrate_batchnorm_``.
     """
     def normal(t, std):

@@ -1,7 +1,7 @@
 #pragma once
 // The DDPM sampler NoMaD runs at deployment: diffusers 0.11.1 DDPMScheduler with
 // num_train_timesteps = 10, beta_schedule squaredcos_cap_v2, clip_sample, epsilon prediction,
-// fixed_small variance, and 10 inference steps t = 9 ... 0 (REFERENCE §G.5; docs/algorithms.md).
+// fixed_small variance, and 10 inference steps t = 9 ... 0 (docs/official-code.md §G.5; docs/algorithms.md).
 
 #include <cstddef>
 #include <cstdint>

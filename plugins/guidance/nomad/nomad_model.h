@@ -1,7 +1,7 @@
 #pragma once
 // NoMaD's three networks as deployment runs them: the vision encoder (context + goal + goal
 // mask -> conditioning vector), the distance head, and the noise-prediction U-Net driven by the
-// DDPM sampler (REFERENCE §G.3, §G.5).
+// DDPM sampler (docs/official-code.md §G.3, §G.5).
 
 #include <cstddef>
 #include <cstdint>

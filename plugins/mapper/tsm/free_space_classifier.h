@@ -7,7 +7,7 @@
 
 namespace saferpath::tsm {
 
-// Constants of the preliminary map; defaults are the official code's (REFERENCE §B.2).
+// Constants of the preliminary map; defaults are the official code's (docs/official-code.md §B.2).
 struct ClassifierSettings {
   int blur_kernel = 5;            // Gaussian kernel side, odd, pixels
   double blur_sigma = 0.0;        // pixels; 0 = derived from the kernel as OpenCV does (1.1 for 5)
