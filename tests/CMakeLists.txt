@@ -98,6 +98,11 @@ add_dependencies(solver_refiner_tests saferpath_refiner_nlopt saferpath_refiner_
 
 # The experiment runner (closed-loop trials in the simulator, results folders).
 saferpath_add_test(experiment_tests LABELS core SOURCES experiment/runner_test.cpp LINK saferpath::experiment)
+# Data for learned guidance: procedural worlds, recorded topomaps, training datasets.
+saferpath_add_test(learning_data_tests LABELS core SOURCES experiment/learning_data_test.cpp LINK saferpath::experiment)
+target_link_libraries(learning_data_tests PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs)
+add_dependencies(learning_data_tests saferpath_guidance_route saferpath_guidance_gnm saferpath_mapper_none
+                 saferpath_refiner_passthrough saferpath_supervisor_passthrough saferpath_tracker_mpc saferpath_tracker_pd)
 # Forked worker processes, in a program of their own (fork copies only the calling thread).
 saferpath_add_test(worker_process_tests LABELS core SOURCES experiment/worker_processes_test.cpp LINK saferpath::experiment)
 target_include_directories(worker_process_tests PRIVATE ${PROJECT_SOURCE_DIR}/framework/experiment)

@@ -14,5 +14,7 @@ int config_dump(const Arguments& args);
 int dry_run(const Arguments& args);
 int run(const Arguments& args);
 int replay(const Arguments& args);
+int topomap_record(const Arguments& args);
+int dataset_generate(const Arguments& args);
 
 }  // namespace saferpath::cli

@@ -27,6 +27,10 @@ commands:
                                     run an experiment in the simulator; print its table
   replay FILE --images DIR [--odom CSV] [--out DIR] [--video] [--frame-rate HZ] [--control-rate HZ] [--set k=v ...]
                                     run a pipeline over recorded frames; write overlay images (and a video)
+  topomap record EXPERIMENT --out DIR [--trial I] [--seeds evaluation|tuning] [--set k=v ...]
+                                    record trial I's topological map on the prior layer (the experiment's topomap: recorder)
+  dataset generate CONFIG --out DIR [--trajectories N] [--set k=v ...]
+                                    write a training dataset (visualnav-transformer layout) from procedural worlds
   --version                         print the version
   --help                            print this help
 
@@ -63,6 +67,10 @@ int run(const std::vector<std::string>& words) {
   if (command == "replay")
     return replay(parse_arguments(rest(1), {"--set", "--images", "--odom", "--out", "--frame-rate", "--control-rate"},
                                   {"--video"}));
+  if (command == "topomap" && sub == "record")
+    return topomap_record(parse_arguments(rest(2), {"--set", "--trial", "--out", "--seeds"}, {}));
+  if (command == "dataset" && sub == "generate")
+    return dataset_generate(parse_arguments(rest(2), {"--set", "--out", "--trajectories"}, {}));
   if (command == "dry-run")
     return dry_run(parse_arguments(rest(1), {"--set", "--frames", "--frame-rate", "--control-rate"}, {}));
   throw UsageError("unknown command '" + command + (sub.empty() ? "" : " " + sub) + "'");

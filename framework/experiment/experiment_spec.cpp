@@ -9,6 +9,39 @@
 
 namespace saferpath::experiment {
 
+ParameterSchema timing_schema() {
+  ParameterSchema timing;
+  timing.add_double("frame_rate", 2.0, "Camera frames per second (official RATE = 2)").unit("Hz").range(0.01, 1000);
+  timing.add_double("control_rate", 10.0, "Tracker ticks per second").unit("Hz").range(0.01, 10000);
+  timing.add_double("physics_rate", 100.0, "Simulation steps per second").unit("Hz").range(0.01, 100000);
+  return timing;
+}
+
+ParameterSchema method_schema() {
+  ParameterSchema method;
+  method.add_string("label", "", "Name shown in tables (default: the method's key)");
+  method.add_section("pipeline", pipeline_schema(), "The method's pipeline").required();
+  method.add_section("latency", sim::latency_schema(), "When the method's commands take effect");
+  return method;
+}
+
+MethodSpec method_from_parameters(const std::string& name, const Parameters& method) {
+  MethodSpec ms;
+  ms.name = name;
+  ms.label = method.get_string("label").empty() ? name : method.get_string("label");
+  ms.pipeline = method.get_section("pipeline");
+  ms.latency = sim::LatencyModel::from_parameters(method.get_section("latency"));
+  return ms;
+}
+
+void read_timing(const Parameters& timing, ExperimentSpec& s) {
+  s.frame_rate = timing.get_double("frame_rate");
+  s.control_rate = timing.get_double("control_rate");
+  s.physics_rate = timing.get_double("physics_rate");
+  if (s.control_rate < s.frame_rate) timing.fail("control_rate", "must be >= frame_rate");
+  if (s.physics_rate < s.control_rate) timing.fail("physics_rate", "must be >= control_rate");
+}
+
 ParameterSchema experiment_schema() {
   ParameterSchema mission;
   mission.add_doubles("start", {0.0, 0.0, 0.0}, "Start pose [x, y, theta] in the world").length(3, 3);
@@ -30,15 +63,17 @@ ParameterSchema experiment_schema() {
       .unit("m")
       .greater_than(0);
 
-  ParameterSchema timing;
-  timing.add_double("frame_rate", 2.0, "Camera frames per second (official RATE = 2)").unit("Hz").greater_than(0);
-  timing.add_double("control_rate", 10.0, "Tracker ticks per second").unit("Hz").greater_than(0);
-  timing.add_double("physics_rate", 100.0, "Simulation steps per second").unit("Hz").greater_than(0);
+  const ParameterSchema timing = timing_schema();
+  const ParameterSchema method = method_schema();
 
-  ParameterSchema method;
-  method.add_string("label", "", "Name shown in tables (default: the method's key)");
-  method.add_section("pipeline", pipeline_schema(), "The method's pipeline").required();
-  method.add_section("latency", sim::latency_schema(), "When the method's commands take effect");
+  ParameterSchema topomap;
+  topomap.add_section("recorder", method, "The expert that drives the prior layer (route guidance and the MPC)")
+      .required();
+  topomap.add_enum("every", "distance", {"distance", "time"},
+                   "distance: a node every `spacing` metres of travel; time: every `period` seconds (upstream "
+                   "create_topomap.py)");
+  topomap.add_double("spacing", 0.5, "Travel between nodes (every: distance)").unit("m").range(0.01, 100.0);
+  topomap.add_double("period", 1.0, "Time between nodes (every: time)").unit("s").range(0.01, 3600.0);
 
   ParameterSchema outputs;
   outputs.add_bool("paths_figure", true, "Top-down map of every method's trials (paths_<method>.png)");
@@ -68,6 +103,9 @@ ParameterSchema experiment_schema() {
   s.add_section("scene", sim::world_schema(), "The world (usually `extends: ../../scenes/NAME.yaml`)").required();
   s.add_section("mission", mission, "Start, goal and the success rule");
   s.add_section_map("methods", method, "The methods compared, by name").required();
+  s.add_section("topomap", topomap,
+                "Record each trial's topological map on its prior layer (docs/experiments.md, \"Topological maps\")")
+      .optional();
   s.add_section("outputs", outputs, "Figures written beside the results (docs/experiments.md)");
   return s;
 }
@@ -98,12 +136,7 @@ ExperimentDocument load_experiment(const std::string& path, const std::vector<st
   s.trials = static_cast<int>(p.get_int("trials"));
   s.time_limit = p.get_double("time_limit");
   s.guidance_note = p.get_string("guidance_note");
-  const Parameters& timing = p.get_section("timing");
-  s.frame_rate = timing.get_double("frame_rate");
-  s.control_rate = timing.get_double("control_rate");
-  s.physics_rate = timing.get_double("physics_rate");
-  if (s.control_rate < s.frame_rate) timing.fail("control_rate", "must be >= frame_rate");
-  if (s.physics_rate < s.control_rate) timing.fail("physics_rate", "must be >= control_rate");
+  read_timing(p.get_section("timing"), s);
   const Parameters& outputs = p.get_section("outputs");
   s.paths_figure = outputs.get_bool("paths_figure");
   s.frames.first_trial = static_cast<int>(outputs.get_int("frames_first_trial"));
@@ -133,13 +166,16 @@ ExperimentDocument load_experiment(const std::string& path, const std::vector<st
     s.region = {{r[0], r[1]}, {r[2], r[3]}};
   }
 
-  for (const auto& [name, method] : p.get_section_map("methods")) {
-    MethodSpec ms;
-    ms.name = name;
-    ms.label = method.get_string("label").empty() ? name : method.get_string("label");
-    ms.pipeline = method.get_section("pipeline");
-    ms.latency = sim::LatencyModel::from_parameters(method.get_section("latency"));
-    s.methods.push_back(std::move(ms));
+  const auto method_spec = method_from_parameters;
+  for (const auto& [name, method] : p.get_section_map("methods")) s.methods.push_back(method_spec(name, method));
+  s.has_topomap = p.has("topomap");
+  if (s.has_topomap) {
+    const Parameters& t = p.get_section("topomap");
+    s.topomap.recorder = method_spec("topomap_recorder", t.get_section("recorder"));
+    s.topomap.recorder_yaml = to_yaml(to_config_node(t.get_section("recorder")));
+    s.topomap.every = t.get_enum("every") == "time" ? TopomapSpec::Every::kTime : TopomapSpec::Every::kDistance;
+    s.topomap.spacing = t.get_double("spacing");
+    s.topomap.period = t.get_double("period");
   }
   if (s.methods.empty()) p.fail("methods", "must name at least one method");
   doc.log_level = parse_log_level(p.get_enum("log_level"));

@@ -19,30 +19,20 @@
 #include "saferpath/config_validation.h"
 #include "saferpath/experiment/figures.h"
 #include "saferpath/experiment/records.h"
+#include "saferpath/experiment/topomap_recording.h"
 #include "saferpath/version.h"
 #include "saferpath_git_revision.h"
+#include "text_files.h"
 #include "worker_processes.h"
 
 namespace saferpath::experiment {
 namespace fs = std::filesystem;
 namespace {
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_file(const fs::path& p) { return read_text_file(p); }
 
-void write_file(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, p);  // atomic: a killed run never leaves a half-written summary
-}
+// Atomic: a killed run never leaves a half-written summary.
+void write_file(const fs::path& p, const std::string& text) { write_text_file(p, text); }
 
 struct Task {
   int trial;
@@ -56,6 +46,7 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
   ExperimentSpec spec = doc.spec;
   if (options.trials) spec.trials = *options.trials;
   const fs::path out(options.out_dir);
+  if (spec.has_topomap) spec.topomap.cache_dir = (out / "topomaps").string();
   fs::create_directories(out);
   const fs::path trials_path = out / "trials.jsonl", timings_path = out / "timings.jsonl";
   // The seed set heads the file: a folder of tuning trials never resumes as evaluation trials.
@@ -145,6 +136,7 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
     std::shared_ptr<const TrialWorld> world;
     std::call_once(world_once[t], [&] {
       std::shared_ptr<const TrialWorld> built = make_trial_world(spec, task.trial);
+      if (spec.has_topomap) built = with_recorded_topomap(spec, std::move(built), registry, logger);
       std::lock_guard<std::mutex> lock(mutex);
       worlds[t] = std::move(built);
     });

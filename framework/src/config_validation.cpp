@@ -192,7 +192,9 @@ Parameters ParameterValidator::validate(const ConfigNode& node, const ParameterS
         fail("missing required key (" + std::string(to_string(spec.type())) + ": " + spec.description() + ")");
         continue;
       }
-      if (spec.type() == ParamType::kSection) {
+      if (spec.type() == ParamType::kSection && spec.is_optional()) {
+        stored.present = false;  // an optional section left out
+      } else if (spec.type() == ParamType::kSection) {
         stored.value = validate(ConfigNode::null(node.location()), *spec.section(), path, diagnostics);
       } else if (spec.type() == ParamType::kSectionList) {
         stored.value = std::vector<Parameters>{};

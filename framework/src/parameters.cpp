@@ -89,6 +89,7 @@ ParameterSpec& ParameterSpec::required() {
 }
 ParameterSpec& ParameterSpec::optional() {
   required_ = false;
+  optional_ = true;
   default_ = std::monostate{};
   return *this;
 }

@@ -16,20 +16,23 @@ cv::Size input_size(const Parameters& p) {
   return {static_cast<int>(p.get_int("image_width")), static_cast<int>(p.get_int("image_height"))};
 }
 
-void add_topomap_parameters(ParameterSchema& s, bool topomap_optional) {
-  ParameterSpec& topomap =
-      s.add_path("topomap", "", "Folder of the topological map's goal images 0.png ... N.png (node order)");
-  if (topomap_optional) {
-    topomap.optional();
-  } else {
-    topomap.required();
-  }
+void add_topomap_parameters(ParameterSchema& s) {
+  s.add_path("topomap", "",
+             "Folder of the topological map's goal images 0.png ... N.png (node order); not set = the "
+             "topomap the experiment recorded for the trial (its `topomap:` section)")
+      .optional();
   s.add_int("radius", 4, "r: nodes searched around the closest node, [closest - r, closest + r + 1]").range(0, 1000);
   s.add_double("close_threshold", 3.0,
                "A node this near is reached, aim at the next (temporal steps; NoMaD: d < threshold, GNM/ViNT: d <= "
                "threshold, as upstream)")
       .at_least(0.0);
   s.add_int("goal_node", -1, "Goal node index; -1 = the last node").at_least(-1);
+}
+
+std::string topomap_folder(const Parameters& p, const MissionContext* mission) {
+  if (p.has("topomap")) return p.get_path("topomap");
+  if (mission != nullptr && !mission->topomap.empty()) return mission->topomap;
+  return "";
 }
 
 TopomapSettings topomap_settings(const Parameters& p) {

@@ -4,6 +4,9 @@
 
 #include <opencv2/core/types.hpp>
 
+#include <string>
+
+#include "saferpath/mission.h"
 #include "saferpath/parameters.h"
 #include "saferpath/robot_description.h"
 #include "topomap_navigator.h"
@@ -22,9 +25,14 @@ struct ModelDefaults {
 void add_input_parameters(ParameterSchema& schema, const ModelDefaults& defaults);
 cv::Size input_size(const Parameters& parameters);
 
-// topomap (a folder; required unless `topomap_optional`), radius, close_threshold, goal_node.
-void add_topomap_parameters(ParameterSchema& schema, bool topomap_optional);
+// topomap (a folder; optional: without it the mission's topomap is used), radius,
+// close_threshold, goal_node.
+void add_topomap_parameters(ParameterSchema& schema);
 TopomapSettings topomap_settings(const Parameters& parameters);
+
+// The topomap folder a plugin navigates on: its own `topomap` parameter when set, else the
+// mission's recorded topomap (MissionContext::topomap) when there is one, else empty.
+std::string topomap_folder(const Parameters& parameters, const MissionContext* mission);
 
 // metric_scale and nominal_speed.
 void add_metric_parameters(ParameterSchema& schema);

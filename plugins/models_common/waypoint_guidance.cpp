@@ -11,7 +11,7 @@ ParameterSchema WaypointGuidance::schema(const ModelDefaults& defaults) {
   ParameterSchema s;
   s.add_path("model", "", "ONNX file of the network (tools/export_onnx.py; docs/models.md)").required();
   add_input_parameters(s, defaults);
-  add_topomap_parameters(s, false);
+  add_topomap_parameters(s);
   add_metric_parameters(s);
   s.add_enum("heading", "geometry", {"geometry", "model"},
              "Waypoint headings: geometry = direction of travel (official SaferPath); model = the network's "
@@ -29,7 +29,11 @@ WaypointGuidance::WaypointGuidance(const Parameters& p, const PluginContext& con
   network_ = std::make_unique<WaypointNetwork>(p.get_path("model"), size,
                                                static_cast<std::size_t>(p.get_int("context_size")),
                                                static_cast<std::size_t>(p.get_int("waypoints")));
-  topomap_ = std::make_unique<TopologicalMap>(p.get_path("topomap"));
+  const std::string folder = topomap_folder(p, context.mission);
+  if (folder.empty())
+    p.fail("topomap", "is required: name a topomap folder, or run in an experiment whose `topomap:` section "
+                      "records one per trial");
+  topomap_ = std::make_unique<TopologicalMap>(folder);
   for (std::size_t i = 0; i < topomap_->size(); ++i)
     node_planes_.push_back(image_planes(topomap_->node(i), size, Resize::kArea));
   try {

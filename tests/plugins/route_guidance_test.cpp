@@ -353,6 +353,41 @@ TEST_F(RouteGuidanceTest, LateralNoiseHasTheConfiguredStatistics) {
   EXPECT_NEAR(lag / var, std::exp(-0.1 / 1.0), 0.02);
 }
 
+TEST_F(RouteGuidanceTest, DetoursHaveTheConfiguredRateDurationAndShift) {
+  // Frames every 0.1 s; a detour lasts 1 s (10 frames) and shifts by 0.15..0.3 m to one side.
+  const MissionContext m = mission(open_map());
+  auto g = make("{plugin: route, waypoints: 2, detour_rate: 0.1, detour_duration: 1.0, detour_offset: 0.3}", &m);
+  const int n = 20000;
+  int detours = 0, shifted = 0, run = 0;
+  double previous = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Guidance out = g->propose(at({0.0, 0.0, 0.0}, 0.1 * i));
+    ASSERT_EQ(out.trajectory.size(), 3u);
+    const double y = out.trajectory.poses[1].y;
+    EXPECT_NEAR(out.trajectory.poses[2].y, y, 1e-9);  // a lateral shift of the whole guidance
+    if (y != 0.0) {
+      EXPECT_GE(std::abs(y), 0.15 - 1e-12);
+      EXPECT_LE(std::abs(y), 0.3 + 1e-12);
+      if (previous == 0.0) ++detours;
+      if (previous != 0.0) {
+        EXPECT_EQ(y, previous);  // constant within a detour
+      }
+      ++shifted;
+      ++run;
+    } else {
+      if (previous != 0.0) {
+        EXPECT_EQ(run, 10);  // each detour lasts 1 s
+      }
+      run = 0;
+    }
+    previous = y;
+  }
+  // Detours start at 0.1 per second of time between detours: 2000 s minus the time spent in
+  // them, one per ~11 s.
+  const double free_time = 0.1 * (n - shifted);
+  EXPECT_NEAR(detours / free_time, 0.1, 0.02);
+}
+
 TEST_F(RouteGuidanceTest, DroppedFramesHaveTheConfiguredRate) {
   const MissionContext m = mission(open_map());
   auto g = make("{plugin: route, drop_probability: 0.3}", &m);

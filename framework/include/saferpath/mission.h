@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "saferpath/geometry.h"
 
@@ -28,6 +29,10 @@ struct MissionContext {
   std::optional<Point2> goal;              // goal position (odom), if the task has one
   double goal_tolerance = 0.3;             // metres
   std::shared_ptr<const PriorMap> prior;   // may be null (no prior knowledge)
+  // Folder of a topological map recorded for this task (0.png ... N.png in node order, the
+  // upstream convention); empty when the run has none. Learned guidance sources use it when
+  // their own `topomap` parameter is not set (experiments with a `topomap:` section).
+  std::string topomap;
 };
 
 }  // namespace saferpath

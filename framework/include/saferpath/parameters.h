@@ -69,6 +69,8 @@ class ParameterSpec {
   // True when the parameter takes a value when left out of the configuration.
   bool has_default() const;
   bool is_required() const { return required_; }
+  // optional() was called: an absent value (a section too) is left out, not defaulted.
+  bool is_optional() const { return optional_; }
   std::optional<double> lower() const { return lower_; }
   std::optional<double> upper() const { return upper_; }
   bool lower_exclusive() const { return lower_exclusive_; }
@@ -98,6 +100,7 @@ class ParameterSpec {
   Value default_;
   bool required_ = false;
   std::optional<double> lower_, upper_;
+  bool optional_ = false;
   bool lower_exclusive_ = false, upper_exclusive_ = false;
   std::size_t min_length_ = 0, max_length_ = std::numeric_limits<std::size_t>::max();
   std::vector<std::string> choices_;

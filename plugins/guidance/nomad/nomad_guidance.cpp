@@ -33,7 +33,7 @@ class NomadGuidance final : public GuidanceSource {
                "navigate: follow the topological map (goal mask 0); explore: goal-free (goal mask 1; a topomap is "
                "ignored)");
     models::add_input_parameters(s, {96, 96, 3, 8});
-    models::add_topomap_parameters(s, true);
+    models::add_topomap_parameters(s);
     s.add_int("num_samples", 8, "S: action samples drawn per frame (the U-Net graph's batch)").range(1, 1024);
     s.add_int("diffusion_steps", 10, "DDPM timesteps (num_diffusion_iters; squaredcos_cap_v2 schedule)").range(1, 1000);
     s.add_doubles("action_min", {-2.5, -4.0}, "ACTION_STATS min of the per-step (dx, dy), model units").length(2, 2);
@@ -62,7 +62,10 @@ class NomadGuidance final : public GuidanceSource {
         p.fail("action_max", "must be greater than action_min, element by element");
     }
     if (explore_ && p.has("topomap")) logger_.warn("mode explore: the topomap ", p.get_path("topomap"), " is not used");
-    if (!explore_ && !p.has("topomap")) p.fail("mode", "navigate needs a topomap folder (or use mode: explore)");
+    const std::string folder = explore_ ? "" : models::topomap_folder(p, context.mission);
+    if (!explore_ && folder.empty())
+      p.fail("mode", "navigate needs a topomap folder (the `topomap` parameter, or an experiment whose `topomap:` "
+                     "section records one per trial), or use mode: explore");
     nomad::NomadShape shape;
     shape.image = models::input_size(p);
     shape.context = static_cast<std::size_t>(p.get_int("context_size"));
@@ -71,7 +74,7 @@ class NomadGuidance final : public GuidanceSource {
     model_ = std::make_unique<nomad::NomadModel>(p.get_path("model_dir"), shape,
                                                   static_cast<int>(p.get_int("diffusion_steps")));
     if (!explore_) {
-      topomap_ = std::make_unique<models::TopologicalMap>(p.get_path("topomap"));
+      topomap_ = std::make_unique<models::TopologicalMap>(folder);
       for (std::size_t i = 0; i < topomap_->size(); ++i)
         node_planes_.push_back(models::image_planes(topomap_->node(i), shape.image, models::Resize::kArea));
       try {

@@ -43,6 +43,9 @@ class RouteGuidance final : public GuidanceSource {
     s.add_double("noise_correlation_time", 1.0, "Correlation time of the lateral offset").unit("s").greater_than(0);
     s.add_double("heading_bias", 0.0, "Imperfection: rotation of the emitted waypoints about the robot (CCW)").unit("rad").range(-1, 1);
     s.add_double("drop_probability", 0.0, "Imperfection: probability that a frame gives no guidance").range(0, 1);
+    s.add_double("detour_rate", 0.0, "Imperfection (training data): detours started per second of driving (Poisson); a detour shifts the waypoints sideways, then ends and the robot recovers").unit("1/s").range(0, 10);
+    s.add_double("detour_duration", 1.5, "How long one detour lasts").unit("s").range(0.01, 60);
+    s.add_double("detour_offset", 0.3, "Largest lateral shift of a detour; each draws |shift| in [offset/2, offset] and a random side").unit("m").range(0, 5);
     s.add_double("latency", 0.0, "Imperfection: waypoints computed from the pose this long before capture").unit("s").at_least(0);
     return s;
   }
@@ -57,6 +60,9 @@ class RouteGuidance final : public GuidanceSource {
         heading_bias_(p.get_double("heading_bias")),
         drop_probability_(p.get_double("drop_probability")),
         latency_(p.get_double("latency")),
+        detour_rate_(p.get_double("detour_rate")),
+        detour_duration_(p.get_double("detour_duration")),
+        detour_offset_(p.get_double("detour_offset")),
         lateral_(p.get_double("lateral_noise"), p.get_double("noise_correlation_time")) {
     if (ctx.mission != nullptr) mission_ = *ctx.mission;
     const double speed = p.get_double("nominal_speed") > 0.0 ? p.get_double("nominal_speed") : ctx.robot->max_linear_velocity;
@@ -84,6 +90,9 @@ class RouteGuidance final : public GuidanceSource {
     uniform_.reset();
     noise_rng_.seed(derive_seed(seed_, "route/lateral_noise"));
     drop_rng_.seed(derive_seed(seed_, "route/drop"));
+    detour_rng_.seed(derive_seed(seed_, "route/detour"));
+    detour_left_ = 0.0;
+    detour_shift_ = 0.0;
   }
 
   Guidance propose(const Observation& observation) override {
@@ -96,7 +105,7 @@ class RouteGuidance final : public GuidanceSource {
       return g;
     }
     const double step = time_step(observation.time);
-    const double offset = lateral_.step(step, noise_rng_);
+    const double offset = lateral_.step(step, noise_rng_) + detour_step(step);
     const bool dropped = drop_probability_ > 0.0 && uniform_(drop_rng_) < drop_probability_;
     const Pose2 source_pose = delayed_pose(observation.time, pose);
 
@@ -136,6 +145,24 @@ class RouteGuidance final : public GuidanceSource {
     }
     logger_.info(r.message);
     follower_.emplace(r.path);
+  }
+
+  // The lateral shift of the current detour (0 between detours), advanced by `step` seconds.
+  double detour_step(double step) {
+    if (detour_rate_ <= 0.0) return 0.0;
+    if (detour_left_ > 0.0) {
+      detour_left_ -= step;
+      if (detour_left_ > 1e-9) return detour_shift_;
+      detour_left_ = 0.0;
+      return 0.0;
+    }
+    if (uniform_(detour_rng_) < 1.0 - std::exp(-detour_rate_ * step)) {
+      detour_left_ = detour_duration_;
+      const double magnitude = detour_offset_ * (0.5 + 0.5 * uniform_(detour_rng_));
+      detour_shift_ = uniform_(detour_rng_) < 0.5 ? -magnitude : magnitude;
+      return detour_shift_;
+    }
+    return 0.0;
   }
 
   double time_step(double time) {
@@ -183,6 +210,9 @@ class RouteGuidance final : public GuidanceSource {
   double heading_bias_;
   double drop_probability_;
   double latency_;
+  double detour_rate_, detour_duration_, detour_offset_;
+  double detour_left_ = 0.0, detour_shift_ = 0.0;
+  std::mt19937_64 detour_rng_;
   OrnsteinUhlenbeck lateral_;
   std::mt19937_64 noise_rng_;
   std::mt19937_64 drop_rng_;

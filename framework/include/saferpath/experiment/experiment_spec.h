@@ -43,6 +43,18 @@ struct FrameOutputs {
   bool video = false;    // also every frame of those trials as an MJPG video (.avi)
 };
 
+// How an experiment records each trial's topological map (its `topomap:` section). The learned
+// guidance sources of its methods navigate on it when they name no topomap folder of their own.
+struct TopomapSpec {
+  enum class Every { kDistance, kTime };
+  MethodSpec recorder;        // drives the prior layer: a route expert and the MPC
+  std::string recorder_yaml;  // the recorder's resolved section (for the cache key)
+  Every every = Every::kDistance;
+  double spacing = 0.5;       // metres of travel between nodes (every: distance)
+  double period = 1.0;        // seconds between nodes (every: time)
+  std::string cache_dir;      // where recordings are kept; the runner sets <results>/topomaps
+};
+
 struct ExperimentSpec {
   std::string name;
   std::string description;
@@ -70,10 +82,24 @@ struct ExperimentSpec {
   std::string guidance_note;    // which guidance produced the results (printed with every table)
   bool paths_figure = true;     // paths_<method>.png
   FrameOutputs frames;          // frames/<method>/trial_<i>/ and trial_<i>.avi
+  bool has_topomap = false;     // the file has a `topomap:` section
+  TopomapSpec topomap;
 };
 
 // The schema of an experiment file.
 ParameterSchema experiment_schema();
+
+// The `timing:` section (frame, control and physics rates) of experiment and dataset files.
+ParameterSchema timing_schema();
+// Reads a validated `timing:` section into `spec`; throws ConfigError when the control rate is
+// below the frame rate or the physics rate below the control rate.
+void read_timing(const Parameters& timing, ExperimentSpec& spec);
+
+// One method: label, pipeline and latency (an experiment's `methods.NAME`, a topomap recorder,
+// a dataset's expert).
+ParameterSchema method_schema();
+// The MethodSpec of a validated method section named `name`.
+MethodSpec method_from_parameters(const std::string& name, const Parameters& method);
 
 // A loaded experiment: the resolved tree (for the results folder) and the spec.
 struct ExperimentDocument {
