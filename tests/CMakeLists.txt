@@ -98,6 +98,12 @@ add_dependencies(solver_refiner_tests saferpath_refiner_nlopt saferpath_refiner_
 
 # The experiment runner (closed-loop trials in the simulator, results folders).
 saferpath_add_test(experiment_tests LABELS core SOURCES experiment/runner_test.cpp LINK saferpath::experiment)
+# The model tools: the training smoke test and the dataset/label known answers (Debian's
+# Python with PyTorch, installed by scripts/install-deps).
+add_test(NAME python.train_sim COMMAND /usr/bin/python3 -m unittest tests/python/test_train_sim.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python.train_sim PROPERTIES LABELS python TIMEOUT 600
+                     ENVIRONMENT "OMP_NUM_THREADS=2;OPENBLAS_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1")
 # Data for learned guidance: procedural worlds, recorded topomaps, training datasets.
 saferpath_add_test(learning_data_tests LABELS core SOURCES experiment/learning_data_test.cpp LINK saferpath::experiment)
 target_link_libraries(learning_data_tests PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs)

@@ -160,11 +160,12 @@ std::string summary_markdown(const ExperimentSpec& spec, const std::vector<Metho
   out << "| Method | Trials | Success % [95% CI] | Success % of solvable | Collisions / trial | "
       << "Success / collision / stuck / timeout | Time to "
       << (spec.success == SuccessRule::kReachGoal ? "goal" : "exit") << " (s) | Path (m) | Min clearance (m) | "
-      << "Emergency activations | Refine p50 / p99 (ms) | Map p50 (ms) |\n";
-  out << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      << "Emergency activations | Guidance p50 (ms) | Refine p50 / p99 (ms) | Map p50 (ms) |\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const MethodSummary& s : summaries) {
     const std::size_t refine = static_cast<std::size_t>(PipelineStage::kRefiner);
     const std::size_t map = static_cast<std::size_t>(PipelineStage::kMapper);
+    const std::size_t guidance = static_cast<std::size_t>(PipelineStage::kGuidance);
     out << "| " << s.label << " | " << s.trials << " | "
         << fmt("%.0f [%.0f, %.0f]", 100 * s.success_rate, 100 * s.success_ci.low, 100 * s.success_ci.high) << " | "
         << (s.solvable ? fmt("%.0f", 100.0 * s.solvable_successes / s.solvable) : std::string("–")) << " | "
@@ -172,7 +173,8 @@ std::string summary_markdown(const ExperimentSpec& spec, const std::vector<Metho
         << s.outcomes[1] << " / " << s.outcomes[2] << " / " << s.outcomes[3] << " | "
         << (s.successes ? fmt("%.1f ± %.1f", s.time_mean, s.time_sd) : std::string("–")) << " | "
         << fmt("%.1f", s.path_mean) << " | " << fmt("%.2f (min %.2f)", s.clearance_mean, s.clearance_min) << " | "
-        << fmt("%.1f", s.emergency_mean) << " | " << fmt("%.2f / %.2f", s.p50_ms[refine], s.p99_ms[refine]) << " | "
+        << fmt("%.1f", s.emergency_mean) << " | " << fmt("%.2f", s.p50_ms[guidance]) << " | "
+        << fmt("%.2f / %.2f", s.p50_ms[refine], s.p99_ms[refine]) << " | "
         << fmt("%.2f", s.p50_ms[map]) << " |\n";
   }
   bool any_paired = false;

@@ -9,6 +9,10 @@ void add_input_parameters(ParameterSchema& s, const ModelDefaults& d) {
   s.add_int("context_size", d.context_size,
             "Past frames stacked with the current one, oldest first (obs_img has 3 * (context_size + 1) channels)")
       .range(0, 64);
+  s.add_int("context_stride", 1,
+            "Camera frames between consecutive context frames: 1 = consecutive (upstream deployment); k for a model "
+            "trained with waypoint_spacing k on data recorded at the pipeline's frame rate (the sim-trained models: 2)")
+      .range(1, 64);
   s.add_int("waypoints", d.waypoints, "Waypoints the network predicts (len_traj_pred)").range(1, 256);
 }
 

@@ -21,7 +21,8 @@ ParameterSchema WaypointGuidance::schema(const ModelDefaults& defaults) {
 
 WaypointGuidance::WaypointGuidance(const Parameters& p, const PluginContext& context)
     : queue_(static_cast<std::size_t>(p.get_int("context_size")),
-             [size = input_size(p)](const cv::Mat& rgb) { return image_planes(rgb, size, Resize::kArea); }),
+             [size = input_size(p)](const cv::Mat& rgb) { return image_planes(rgb, size, Resize::kArea); },
+             static_cast<std::size_t>(p.get_int("context_stride"))),
       metric_(metric_settings(p, *context.robot)),
       heading_(p.get_enum("heading") == "model" ? HeadingSource::kModel : HeadingSource::kGeometry),
       logger_(context.logger) {
@@ -59,7 +60,7 @@ Guidance WaypointGuidance::propose(const Observation& observation) {
                 std::to_string(queue_.capacity()) + " frames)";
     return g;
   }
-  const cv::Mat stack = stack_planes({queue_.frames().begin(), queue_.frames().end()});
+  const cv::Mat stack = stack_planes(queue_.frames());
   RecordingWindow<WaypointNetwork::Prediction> window(
       [&](std::size_t node) { return network_->predict(stack, node_planes_.at(node)); },
       [](const WaypointNetwork::Prediction& p) { return p.distance; });

@@ -71,6 +71,25 @@ TEST(ContextQueue, FillsDropsTheOldestAndPrefersObservationHistory) {
   EXPECT_FALSE(q.ready());
 }
 
+TEST(ContextQueue, AStrideHandsOutEveryKthFrame) {
+  // context 2, stride 3: frames t-6, t-3, t of the last 7.
+  const auto frame = [](int id) { return cv::Mat(1, 1, CV_8UC3, cv::Scalar(id, 0, 0)); };
+  const auto id_of = [](const cv::Mat& m) { return static_cast<int>(m.at<cv::Vec3b>(0, 0)[0]); };
+  ContextQueue q(2, [](const cv::Mat& rgb) { return rgb.clone(); }, 3);
+  EXPECT_EQ(q.capacity(), 7u);
+  Observation o;
+  for (int id = 1; id <= 9; ++id) {
+    o.rgb = frame(id);
+    q.push(o);
+    EXPECT_EQ(q.ready(), id >= 7);
+  }
+  const std::vector<cv::Mat> f = q.frames();
+  ASSERT_EQ(f.size(), 3u);
+  EXPECT_EQ(id_of(f[0]), 3);
+  EXPECT_EQ(id_of(f[1]), 6);
+  EXPECT_EQ(id_of(f[2]), 9);
+}
+
 TEST(ActionDecoding, GnmVintSumsDeltasAndNormalisesTheHeading) {
   // (dx, dy, c, s) rows; the (c, s) of row 1 is (0, 2): heading +pi/2 once normalised.
   const float action[] = {1.0f, 0.0f, 3.0f, 0.0f, 0.5f, 0.5f, 0.0f, 2.0f, 0.0f, -1.0f, -1.0f, 0.0f};

@@ -5,6 +5,10 @@ whatever the real input size (ZeroPad2d before each conv, asymmetric for stride 
 activations, squeeze-excitation with max(1, int(in * ratio)) channels, BatchNorm eps 1e-3 (or
 GroupNorm, for NoMaD), identity skip when stride 1 and in == out. Parameter names follow
 ``efficientnet_pytorch`` (_conv_stem, _bn0, _blocks.i._expand_conv, ..., _conv_head, _bn1).
+
+Training-only regularisation as efficientnet-b0's global parameters (dropout 0.2 on the pooled
+features, as upstream's ViNT/NoMaD encoders apply ``_dropout``; drop-connect 0.2 * i / blocks before
+each identity skip). Both are inactive in eval mode, so the exported graphs do not change.
 """
 
 import math
@@ -44,6 +48,13 @@ B0_BLOCKS = (
 B0_STEM = 32
 B0_HEAD = 1280
 PADDING_IMAGE_SIZE = 224
+
+
+def drop_connect(x: torch.Tensor, rate: float) -> torch.Tensor:
+    """Drops whole samples of a residual branch with probability ``rate`` (training only), rescaling the rest."""
+    keep = 1.0 - rate
+    mask = torch.floor(keep + torch.rand((x.shape[0], 1, 1, 1), dtype=x.dtype, device=x.device))
+    return x / keep * mask
 
 
 def swish(x: torch.Tensor) -> torch.Tensor:
@@ -104,6 +115,7 @@ class MBConvBlock(nn.Module):
         self._project_conv = StaticSameConv2d(hidden, out, 1, bias=False, image_size=image_size)
         self._bn2 = make_norm(out, norm, gn_fpg)
         self.skip = stride == 1 and inp == out
+        self.drop_connect_rate = 0.0
 
     def forward(self, inputs: torch.Tensor) -> torch.Tensor:
         """expand -> depthwise -> SE -> project (+ identity skip)."""
@@ -116,6 +128,8 @@ class MBConvBlock(nn.Module):
         x = torch.sigmoid(s) * x
         x = self._bn2(self._project_conv(x))
         if self.skip:
+            if self.training and self.drop_connect_rate > 0:
+                x = drop_connect(x, self.drop_connect_rate)
             x = x + inputs
         return x
 
@@ -124,8 +138,11 @@ class EfficientNetEncoder(nn.Module):
     """EfficientNet feature extractor (``extract_features``) followed by global average pooling."""
 
     def __init__(self, in_channels: int = 3, blocks: Sequence[BlockSpec] = B0_BLOCKS, stem: int = B0_STEM,
-                 head: int = B0_HEAD, norm: str = "bn", gn_features_per_group: int = 16):
-        """Builds stem, blocks and head; static padding tracks the 224 input through the strides."""
+                 head: int = B0_HEAD, norm: str = "bn", gn_features_per_group: int = 16,
+                 dropout_rate: float = 0.2, drop_connect_rate: float = 0.2):
+        """Builds stem, blocks and head; static padding tracks the 224 input through the strides.
+
+        ``dropout_rate`` and ``drop_connect_rate`` act in training mode only (efficientnet-b0 values)."""
         super().__init__()
         size = PADDING_IMAGE_SIZE
         self._conv_stem = StaticSameConv2d(in_channels, stem, 3, 2, bias=False, image_size=size)
@@ -140,6 +157,9 @@ class EfficientNetEncoder(nn.Module):
                 size = math.ceil(size / stride)
                 inp, stride = spec.out_channels, 1
         self._blocks = nn.ModuleList(layers)
+        for i, block in enumerate(layers):
+            block.drop_connect_rate = drop_connect_rate * i / len(layers)
+        self.dropout_rate = dropout_rate
         self._conv_head = StaticSameConv2d(blocks[-1].out_channels, head, 1, bias=False, image_size=size)
         self._bn1 = make_norm(head, norm, gn_features_per_group)
         self.out_features = head
@@ -151,4 +171,7 @@ class EfficientNetEncoder(nn.Module):
             x = block(x)
         x = swish(self._bn1(self._conv_head(x)))
         x = F.adaptive_avg_pool2d(x, 1)
-        return x.reshape(int(x.shape[0]), self.out_features)
+        x = x.reshape(int(x.shape[0]), self.out_features)
+        if self.training and self.dropout_rate > 0:
+            x = F.dropout(x, self.dropout_rate, training=True)
+        return x

@@ -106,7 +106,10 @@ class Upsample1d(nn.Module, Rewritable):
 
 
 class ConditionalUnet1D(nn.Module, Rewritable):
-    """forward(sample (B,T,input_dim), timestep (1,) float, global_cond (B,G)) -> noise_pred (B,T,input_dim)."""
+    """forward(sample (B,T,input_dim), timestep (1,) or (B,) float, global_cond (B,G)) -> noise_pred (B,T,input_dim).
+
+    The exported graph takes one timestep (1,) for the whole batch; training passes one per sample.
+    """
 
     def __init__(self, input_dim: int = 2, global_cond_dim: int = 256, diffusion_step_embed_dim: int = 256,
                  down_dims: Sequence[int] = (64, 128, 256), kernel_size: int = 3, n_groups: int = 8,
@@ -134,9 +137,14 @@ class ConditionalUnet1D(nn.Module, Rewritable):
                                         nn.Conv1d(down_dims[0], input_dim, 1))
 
     def step_features(self, timestep: torch.Tensor, batch: int) -> torch.Tensor:
-        """Diffusion-step embedding broadcast to the batch: (1,) -> (B, dsed)."""
+        """Diffusion-step embedding: one timestep (1,) broadcast to the batch (the exported form), or
+        one timestep per sample (B,) (training) -> (B, dsed)."""
+        per_sample = int(timestep.numel()) == batch and batch > 1
         if self.reference:
-            t = timestep.reshape(-1).expand(batch)
+            t = timestep.reshape(-1).to(torch.float32)
+            t = t if per_sample else t.expand(batch)
+        elif per_sample:
+            t = timestep.reshape(batch, 1).to(torch.float32)
         else:
             t = torch.matmul(timestep.reshape(1, 1), torch.ones(1, batch)).reshape(batch, 1)
         return self.diffusion_step_encoder(t)

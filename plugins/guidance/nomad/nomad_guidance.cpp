@@ -52,7 +52,8 @@ class NomadGuidance final : public GuidanceSource {
         queue_(static_cast<std::size_t>(p.get_int("context_size")),
                [size = models::input_size(p)](const cv::Mat& rgb) {
                  return models::image_planes(rgb, size, models::Resize::kArea);
-               }),
+               },
+               static_cast<std::size_t>(p.get_int("context_stride"))),
         metric_(models::metric_settings(p, *context.robot)),
         logger_(context.logger) {
     for (int i = 0; i < 2; ++i) {
@@ -100,7 +101,7 @@ class NomadGuidance final : public GuidanceSource {
                   std::to_string(queue_.capacity()) + " frames)";
       return g;
     }
-    const cv::Mat stack = models::stack_planes({queue_.frames().begin(), queue_.frames().end()});
+    const cv::Mat stack = models::stack_planes(queue_.frames());
     std::vector<float> condition;
     std::ostringstream m;
     if (explore_) {

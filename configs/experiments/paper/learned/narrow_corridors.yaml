@@ -1,0 +1,18 @@
+# Paper Table III with learned guidance: the narrow zig-zag passage (0.7 m between the walls) with
+# unseen boxes. SaferPath in its narrow-corridor configuration (../../../methods/saferpath_narrow.yaml).
+name: learned_narrow_corridors
+description: "Table III, narrow corridors; sim-trained GNM, NoMaD (TurtleBot3, pitched camera)."
+guidance_note: "sim-trained GNM, NoMaD (models/sim/*/manifest.json: trained on configs/datasets/sim_nav.yaml, no paper scene and no zig-zag corridor in the data) on a topomap recorded per trial on the prior layer."
+seed: 13017
+tuning_seed: 301
+trials: 50
+time_limit: 120
+robot: {extends: ../../../robots/turtlebot3_pitched.yaml}
+scene: {extends: ../../../scenes/narrow_corridors.yaml}
+mission: {start: [0.0, 0.0, 0.0], goal: [9.5, 0.0], goal_tolerance: 0.3, success: goal}
+topomap: {recorder: {extends: ../../../methods/topomap_recorder.yaml, pipeline: {guidance: {clearance_margin: 0.03, max_iterations: 20000}}}, spacing: 0.5}
+methods:
+  gnm_baseline: {label: "GNM (+ PD)", extends: ../../../methods/baseline.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_gnm.yaml}}}
+  gnm_saferpath: {label: "SaferPath on GNM", extends: ../../../methods/saferpath_narrow.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_gnm.yaml}}}
+  nomad_baseline: {label: "NoMaD (+ PD)", extends: ../../../methods/baseline.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
+  nomad_saferpath: {label: "SaferPath on NoMaD", extends: ../../../methods/saferpath_narrow.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}

@@ -1,0 +1,11 @@
+# The sim-trained NoMaD (models/sim/nomad: docs/models.md section 9) as a guidance block, in
+# navigate mode on the topomap the experiment records per trial. Trained with waypoint_spacing 2
+# on 2 Hz frames: context frames 2 camera frames apart, one model unit = 2 x 0.1135 m.
+plugin: nomad
+model_dir: ../../models/sim/nomad
+context_stride: 2
+metric_scale: 0.227
+nominal_speed: 0.227
+# Nodes searched around the closest one: 2 (upstream deployment 4) — each node is one network call
+# per frame, and nodes here are 0.5 m apart (docs/models.md section 9).
+radius: 2
