@@ -58,6 +58,31 @@ def check_supported(name: str, cfg: Dict) -> None:
                          f"(choose from {sorted(VARIANTS)})")
 
 
+def construct_navigation(name: str, cfg: Dict, extra: Dict, unet_extra: Dict = None) -> Dict[str, nn.Module]:
+    """The modules of navigation model ``name`` ("gnm", "vint", "nomad") from its upstream-style
+    hyper-parameters ``cfg`` and constructor extras (widths, stages, EfficientNet blocks; for NoMaD
+    ``unet_extra`` of the U-Net). NoMaD also records ``diffusion_step_embed_dim`` in ``cfg``.
+    Modules are in training mode."""
+    if name == "gnm":
+        return {"model": GNM(cfg["context_size"], cfg["len_traj_pred"], cfg["learn_angle"],
+                             cfg["obs_encoding_size"], cfg["goal_encoding_size"], **extra)}
+    if name == "vint":
+        return {"model": ViNT(cfg["context_size"], cfg["len_traj_pred"], cfg["learn_angle"],
+                              cfg["obs_encoding_size"], cfg["mha_num_attention_heads"],
+                              cfg["mha_num_attention_layers"], cfg["mha_ff_dim_factor"], **extra)}
+    if name != "nomad":
+        raise ValueError(f"unknown navigation model {name!r}")
+    unet_extra = unet_extra or {}
+    d = cfg["encoding_size"]
+    cfg["diffusion_step_embed_dim"] = unet_extra.get("diffusion_step_embed_dim", 256)
+    return {
+        "encoder": NoMaDEncoder(cfg["context_size"], d, cfg["mha_num_attention_heads"],
+                                cfg["mha_num_attention_layers"], cfg["mha_ff_dim_factor"], **extra),
+        "unet": ConditionalUnet1D(input_dim=2, global_cond_dim=d, down_dims=cfg["down_dims"], **unet_extra),
+        "dist": DenseNetwork(d),
+    }
+
+
 def build(name: str, size: str, overrides: Dict = None) -> Tuple[Dict[str, nn.Module], Dict]:
     """Builds the modules of model ``name`` at ``size`` ("full" or "xtiny").
 
@@ -69,26 +94,13 @@ def build(name: str, size: str, overrides: Dict = None) -> Tuple[Dict[str, nn.Mo
     check_supported(name, cfg)
     tiny = size == "xtiny"
     if name == "gnm":
-        extra = dict(goal_hidden=8, width_mult=0.25, setting=((1, 16, 1, 1), (2, 24, 2, 2)), last_channel=16,
-                     head_hidden=(8, 8)) if tiny else {}
-        parts = {"model": GNM(cfg["context_size"], cfg["len_traj_pred"], cfg["learn_angle"],
-                              cfg["obs_encoding_size"], cfg["goal_encoding_size"], **extra)}
+        parts = construct_navigation(name, cfg, dict(goal_hidden=8, width_mult=0.25, setting=((1, 16, 1, 1), (2, 24, 2, 2)),
+                                                      last_channel=16, head_hidden=(8, 8)) if tiny else {})
     elif name == "vint":
-        extra = dict(XTINY_EFFNET, output_layers=(16, 8, 8, 8)) if tiny else {}
-        parts = {"model": ViNT(cfg["context_size"], cfg["len_traj_pred"], cfg["learn_angle"],
-                               cfg["obs_encoding_size"], cfg["mha_num_attention_heads"],
-                               cfg["mha_num_attention_layers"], cfg["mha_ff_dim_factor"], **extra)}
+        parts = construct_navigation(name, cfg, dict(XTINY_EFFNET, output_layers=(16, 8, 8, 8)) if tiny else {})
     elif name == "nomad":
-        d = cfg["encoding_size"]
-        enc_extra = dict(XTINY_EFFNET, gn_features_per_group=4) if tiny else {}
-        unet_extra = dict(diffusion_step_embed_dim=8, n_groups=4) if tiny else {}
-        parts = {
-            "encoder": NoMaDEncoder(cfg["context_size"], d, cfg["mha_num_attention_heads"],
-                                    cfg["mha_num_attention_layers"], cfg["mha_ff_dim_factor"], **enc_extra),
-            "unet": ConditionalUnet1D(input_dim=2, global_cond_dim=d, down_dims=cfg["down_dims"], **unet_extra),
-            "dist": DenseNetwork(d),
-        }
-        cfg["diffusion_step_embed_dim"] = unet_extra.get("diffusion_step_embed_dim", 256)
+        parts = construct_navigation(name, cfg, dict(XTINY_EFFNET, gn_features_per_group=4) if tiny else {},
+                                     dict(diffusion_step_embed_dim=8, n_groups=4) if tiny else {})
     else:
         if cfg["encoder"] == "xtiny":
             kwargs = dict(XTINY_DAV2)

@@ -13,12 +13,8 @@ from typing import Dict, Tuple
 
 import torch.nn as nn
 
-from ..configs import FULL, XTINY_EFFNET
+from ..configs import FULL, XTINY_EFFNET, construct_navigation
 from ..efficientnet import B0_BLOCKS, B0_HEAD, B0_STEM, BlockSpec
-from ..gnm import GNM
-from ..nomad import DenseNetwork, NoMaDEncoder
-from ..unet1d import ConditionalUnet1D
-from ..vint import ViNT
 
 PRESETS = ("full", "cpu", "tiny")
 
@@ -89,24 +85,9 @@ def build(name: str, preset: str) -> Tuple[Dict[str, nn.Module], Dict, Dict]:
     cfg.update(CONFIG[name][preset])
     extra = EXTRA[name][preset]
     sizes = {"preset": preset, "overrides": dict(CONFIG[name][preset]), "constructor_extra": describe_effnet(extra)}
-    if name == "gnm":
-        parts = {"model": GNM(cfg["context_size"], cfg["len_traj_pred"], cfg["learn_angle"],
-                              cfg["obs_encoding_size"], cfg["goal_encoding_size"], **extra)}
-    elif name == "vint":
-        parts = {"model": ViNT(cfg["context_size"], cfg["len_traj_pred"], cfg["learn_angle"],
-                               cfg["obs_encoding_size"], cfg["mha_num_attention_heads"],
-                               cfg["mha_num_attention_layers"], cfg["mha_ff_dim_factor"], **extra)}
-    else:
-        d = cfg["encoding_size"]
-        unet_extra = UNET_EXTRA[preset]
-        parts = {
-            "encoder": NoMaDEncoder(cfg["context_size"], d, cfg["mha_num_attention_heads"],
-                                    cfg["mha_num_attention_layers"], cfg["mha_ff_dim_factor"], **extra),
-            "unet": ConditionalUnet1D(input_dim=2, global_cond_dim=d, down_dims=cfg["down_dims"], **unet_extra),
-            "dist": DenseNetwork(d),
-        }
-        cfg["diffusion_step_embed_dim"] = unet_extra.get("diffusion_step_embed_dim", 256)
-        sizes["unet_extra"] = dict(unet_extra)
+    parts = construct_navigation(name, cfg, extra, UNET_EXTRA[preset] if name == "nomad" else None)
+    if name == "nomad":
+        sizes["unet_extra"] = dict(UNET_EXTRA[preset])
     sizes["parameters"] = {k: sum(p.numel() for p in m.parameters()) for k, m in parts.items()}
     sizes["parameters_total"] = sum(sizes["parameters"].values())
     return parts, cfg, sizes
