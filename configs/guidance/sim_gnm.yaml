@@ -10,3 +10,6 @@ nominal_speed: 0.2083
 # Nodes searched around the closest one: 2 (upstream deployment 4) — each node is one network call
 # per frame, and nodes here are 0.5 m apart (docs/models.md section 9).
 radius: 2
+# The goal counts as reached when the goal node itself is within one step (0.2 m), not already
+# when the node before it is (upstream): topomap nodes are 0.5 m apart here.
+goal_threshold: 1.0

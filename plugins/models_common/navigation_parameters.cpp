@@ -31,6 +31,10 @@ void add_topomap_parameters(ParameterSchema& s) {
                "threshold, as upstream)")
       .at_least(0.0);
   s.add_int("goal_node", -1, "Goal node index; -1 = the last node").at_least(-1);
+  s.add_double("goal_threshold", -1.0,
+               "-1 = upstream: the goal counts as reached when the node before it is reached (closest node = goal "
+               "node); >= 0: only when the goal node's own predicted distance is at most this")
+      .range(-1.0, 1000.0);
 }
 
 std::string topomap_folder(const Parameters& p, const MissionContext* mission) {
@@ -44,6 +48,7 @@ TopomapSettings topomap_settings(const Parameters& p) {
   t.radius = static_cast<std::size_t>(p.get_int("radius"));
   t.close_threshold = p.get_double("close_threshold");
   t.goal_node = p.get_int("goal_node");
+  t.goal_threshold = p.get_double("goal_threshold");
   return t;
 }
 

@@ -47,7 +47,11 @@ TopomapStep TopomapNavigator::step(NodeDistanceModel& model) {
     s.closest = std::min(s.nearest + 1, goal_);
   }
   closest_ = s.closest;
-  s.goal_reached = closest_ == goal_;
+  if (settings_.goal_threshold < 0.0) {
+    s.goal_reached = closest_ == goal_;
+  } else {
+    s.goal_reached = s.last == goal_ && s.distances.back() <= settings_.goal_threshold;
+  }
   return s;
 }
 

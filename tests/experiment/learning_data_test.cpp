@@ -290,5 +290,30 @@ TEST_F(TempDir, ARecorderThatCannotReachTheGoalIsAnError) {
   EXPECT_FALSE(fs::exists(dir_ / "short"));
 }
 
+TEST_F(TempDir, TheShippedSimTrainedGnmReachesTheGoalOfAFreeCorridorDeterministically) {
+  // The learned free-corridor experiment, one trial, the shipped GNM alone (tracked by the MPC),
+  // the goal 6 m down the corridor.
+  const std::vector<std::string> one{"trials=1", "time_limit=60", "mission.goal=[6.0, 0.0]",
+                                     "methods.gnm_baseline=null", "methods.gnm_saferpath=null",
+                                     "methods.nomad_baseline=null", "methods.nomad_mpc=null",
+                                     "methods.nomad_saferpath=null"};
+  const ExperimentDocument doc = load_experiment(config("experiments/paper/learned/free_corridor.yaml"), one, registry_);
+  ASSERT_EQ(doc.spec.methods.size(), 1u);
+  std::string records[2];
+  for (int run = 0; run < 2; ++run) {
+    RunOptions o;
+    o.out_dir = (dir_ / ("run" + std::to_string(run))).string();
+    o.quiet = true;
+    o.figures = false;
+    std::ostringstream ignored;
+    run_experiment(doc, registry_, o, ignored);
+    records[run] = read(dir_ / ("run" + std::to_string(run)) / "trials.jsonl");
+  }
+  const nlohmann::json r = nlohmann::json::parse(records[0]);
+  EXPECT_TRUE(r.at("success").get<bool>()) << records[0];
+  EXPECT_EQ(r.at("collisions").get<int>(), 0);
+  EXPECT_EQ(records[0], records[1]);
+}
+
 }  // namespace
 }  // namespace saferpath::experiment

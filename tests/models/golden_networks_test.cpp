@@ -27,26 +27,38 @@ double max_abs_difference(const std::vector<float>& a, const std::vector<float>&
   return worst;
 }
 
-cv::Mat context_stack(const nlohmann::json& frames, cv::Size size) {
+cv::Mat context_stack(const nlohmann::json& frames, cv::Size size, const std::string& root = test::fixture_root()) {
   std::vector<cv::Mat> planes;
   for (const auto& f : frames) {
-    const cv::Mat rgb = test::fixture_rgb(f.get<std::string>());
+    const cv::Mat rgb = test::rgb_in(root, f.get<std::string>());
     EXPECT_FALSE(rgb.empty()) << f;
     planes.push_back(models::image_planes(rgb, size, models::Resize::kArea));
   }
   return models::stack_planes(planes);
 }
 
-class WaypointGolden : public ::testing::TestWithParam<const char*> {};
+// A golden model: its root folder (fixtures or the shipped sim-trained models) and name.
+struct GoldenModel {
+  const char* set;  // "fixture" or "sim"
+  const char* name;
+  std::string root() const { return std::string(set) == "sim" ? test::sim_model_root() : test::fixture_root(); }
+};
+
+std::string golden_name(const ::testing::TestParamInfo<GoldenModel>& info) {
+  return std::string(info.param.set) + "_" + info.param.name;
+}
+
+class WaypointGolden : public ::testing::TestWithParam<GoldenModel> {};
 
 TEST_P(WaypointGolden, DistanceAndRawActionsMatch) {
-  const nlohmann::json g = golden(GetParam());
+  const std::string root = GetParam().root();
+  const nlohmann::json g = test::golden_in(root, GetParam().name);
   const cv::Size size(g["model"]["image_size"][0], g["model"]["image_size"][1]);
   const std::size_t context = g["model"]["context_size"], steps = g["model"]["len_traj_pred"];
   const double tolerance = g["tolerance"];
-  models::WaypointNetwork net(test::model_fixture(std::string(GetParam()) + "/model.onnx"), size, context, steps);
-  const cv::Mat goal = models::image_planes(test::fixture_rgb(g["inputs"]["goal"]), size, models::Resize::kArea);
-  const models::WaypointNetwork::Prediction p = net.predict(context_stack(g["inputs"]["frames"], size), goal);
+  models::WaypointNetwork net(root + GetParam().name + "/model.onnx", size, context, steps);
+  const cv::Mat goal = models::image_planes(test::rgb_in(root, g["inputs"]["goal"]), size, models::Resize::kArea);
+  const models::WaypointNetwork::Prediction p = net.predict(context_stack(g["inputs"]["frames"], size, root), goal);
   EXPECT_NEAR(p.distance, g["dist"].get<double>(), tolerance);
   EXPECT_LE(max_abs_difference(p.action, flat(g["action_raw"])), tolerance);
   // The decoded waypoints: cumulative (dx, dy) and the normalised (cos, sin) of the golden.
@@ -60,7 +72,10 @@ TEST_P(WaypointGolden, DistanceAndRawActionsMatch) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, WaypointGolden, ::testing::Values("gnm", "vint"));
+INSTANTIATE_TEST_SUITE_P(Models, WaypointGolden,
+                         ::testing::Values(GoldenModel{"fixture", "gnm"}, GoldenModel{"fixture", "vint"},
+                                           GoldenModel{"sim", "gnm"}),
+                         golden_name);
 
 // The step noise of the golden run, t = 9 ... 1 in order.
 class GoldenNoise final : public nomad::GaussianSource {
@@ -76,20 +91,23 @@ class GoldenNoise final : public nomad::GaussianSource {
   std::size_t next_ = 0;
 };
 
-TEST(NomadGolden, EncoderDistanceUnetAndAWholeDdpmRunMatch) {
-  const nlohmann::json g = golden("nomad");
+class NomadGolden : public ::testing::TestWithParam<GoldenModel> {};
+
+TEST_P(NomadGolden, EncoderDistanceUnetAndAWholeDdpmRunMatch) {
+  const std::string root = GetParam().root();
+  const nlohmann::json g = test::golden_in(root, GetParam().name);
   const nlohmann::json& m = g["model"];
   nomad::NomadShape shape;
   shape.image = cv::Size(m["image_size"][0], m["image_size"][1]);
   shape.context = m["context_size"];
   shape.waypoints = m["len_traj_pred"];
   shape.samples = m["num_samples"];
-  nomad::NomadModel model(test::model_fixture("nomad"), shape, m["num_diffusion_iters"]);
+  nomad::NomadModel model(root + GetParam().name, shape, m["num_diffusion_iters"]);
   EXPECT_EQ(model.condition_size(), m["encoding_size"].get<std::size_t>());
   const nlohmann::json& tol = g["tolerance"];
 
-  const cv::Mat stack = context_stack(g["inputs"]["frames"], shape.image);
-  const cv::Mat goal = models::image_planes(test::fixture_rgb(g["inputs"]["goal"]), shape.image, models::Resize::kArea);
+  const cv::Mat stack = context_stack(g["inputs"]["frames"], shape.image, root);
+  const cv::Mat goal = models::image_planes(test::rgb_in(root, g["inputs"]["goal"]), shape.image, models::Resize::kArea);
   const std::vector<float> cond = model.encode(stack, goal);
   EXPECT_LE(max_abs_difference(cond, flat(g["obsgoal_cond_mask0"])), tol["encoder"].get<double>());
   EXPECT_LE(max_abs_difference(model.encode(stack, cv::Mat()), flat(g["obsgoal_cond_mask1"])), tol["encoder"].get<double>());
@@ -116,6 +134,9 @@ TEST(NomadGolden, EncoderDistanceUnetAndAWholeDdpmRunMatch) {
   }
   EXPECT_LE(max_abs_difference(waypoints, flat(run["waypoints"])), tol["ddpm"].get<double>());
 }
+
+INSTANTIATE_TEST_SUITE_P(Models, NomadGolden,
+                         ::testing::Values(GoldenModel{"fixture", "nomad"}, GoldenModel{"sim", "nomad"}), golden_name);
 
 TEST(DepthAnythingGolden, RawAndNormalisedDepthMatch) {
   const nlohmann::json g = golden("depth_anything_v2");

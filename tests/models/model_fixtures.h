@@ -13,23 +13,29 @@
 
 namespace saferpath::test {
 
-inline std::string model_fixture(const std::string& relative) {
-  return std::string(SAFERPATH_SOURCE_DIR) + "/tests/fixtures/models/" + relative;
-}
+// The two folders of golden models: the random-weight xtiny fixtures and the shipped
+// sim-trained models (models/sim, tools/write_sim_golden.py). Paths in a golden.json are
+// relative to its root.
+inline std::string fixture_root() { return std::string(SAFERPATH_SOURCE_DIR) + "/tests/fixtures/models/"; }
+inline std::string sim_model_root() { return std::string(SAFERPATH_SOURCE_DIR) + "/models/sim/"; }
 
-// <model>/golden.json.
-inline nlohmann::json golden(const std::string& model) {
-  std::ifstream in(model_fixture(model + "/golden.json"));
+inline std::string model_fixture(const std::string& relative) { return fixture_root() + relative; }
+
+// <root><model>/golden.json.
+inline nlohmann::json golden_in(const std::string& root, const std::string& model) {
+  std::ifstream in(root + model + "/golden.json");
   return nlohmann::json::parse(in);
 }
+inline nlohmann::json golden(const std::string& model) { return golden_in(fixture_root(), model); }
 
-// A fixture image as CV_8UC3 RGB (empty if unreadable).
-inline cv::Mat fixture_rgb(const std::string& relative) {
-  const cv::Mat bgr = cv::imread(model_fixture(relative), cv::IMREAD_COLOR);
+// An image under `root` as CV_8UC3 RGB (empty if unreadable).
+inline cv::Mat rgb_in(const std::string& root, const std::string& relative) {
+  const cv::Mat bgr = cv::imread(root + relative, cv::IMREAD_COLOR);
   cv::Mat rgb;
   if (!bgr.empty()) cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
   return rgb;
 }
+inline cv::Mat fixture_rgb(const std::string& relative) { return rgb_in(fixture_root(), relative); }
 
 // Every number of a nested JSON array, in row-major order.
 inline void flatten(const nlohmann::json& j, std::vector<float>& out) {

@@ -56,6 +56,32 @@ TEST(TopomapNavigator, WindowIsAroundTheClosestNodeAndStopsAtTheGoal) {
   EXPECT_TRUE(s.goal_reached);
 }
 
+TEST(TopomapNavigator, AGoalThresholdWaitsForTheGoalNodeItself) {
+  // Nodes 2.4 steps apart (0.5 m at 0.21 m per step), goal node 9 at 21.6 steps. The robot walks
+  // forward in half steps. Upstream: the goal counts as reached once the node before it is
+  // within the close threshold (the closest node becomes the goal), about 3 steps early. With
+  // goal_threshold 1, once the goal node itself is within 1 step.
+  const double spacing = 2.4, goal = 9 * spacing;
+  double first_reached[2] = {-1.0, -1.0};
+  for (int variant = 0; variant < 2; ++variant) {
+    TopomapSettings settings{4, 3.0, -1};
+    settings.goal_threshold = variant == 0 ? -1.0 : 1.0;
+    TopomapNavigator nav(10, settings, SubgoalRule::kGnmVint);
+    ScriptedDistances model;
+    for (double p = 0.0; p <= goal + 1e-9; p += 0.5) {
+      model.distance = [=](std::size_t node) { return std::abs(spacing * static_cast<double>(node) - p); };
+      if (nav.step(model).goal_reached) {
+        first_reached[variant] = p;
+        break;
+      }
+    }
+  }
+  EXPECT_GE(first_reached[0], 0.0);
+  EXPECT_LT(first_reached[0], goal - 2.5);
+  EXPECT_GE(first_reached[1], goal - 1.0 - 1e-9);
+  EXPECT_LE(first_reached[1], goal - 0.5 + 1e-9);
+}
+
 TEST(TopomapNavigator, NomadAdvancesTheSubgoalWhenCloseAndStaysOtherwise) {
   TopomapNavigator nav(6, {4, 3.0, -1}, SubgoalRule::kNomad);
   ScriptedDistances model;
