@@ -233,7 +233,7 @@ TEST(Cli, ReplayRefusesMissingOrMismatchedInputs) {
 
 TEST(Cli, EveryShippedPipelineAndExperimentValidates) {
   int checked = 0;
-  for (const char* folder : {"configs/pipelines", "configs/experiments", "configs/experiments/paper"}) {
+  for (const char* folder : {"configs/pipelines", "configs/experiments", "configs/experiments/paper", "configs/experiments/paper/learned"}) {
     for (const auto& entry : std::filesystem::directory_iterator(source(folder))) {
       if (entry.path().extension() != ".yaml") continue;
       const Result r = run("validate " + entry.path().string());

@@ -11,7 +11,7 @@ time_limit: 120
 robot: {extends: ../../../robots/turtlebot3_pitched.yaml}
 scene: {extends: ../../../scenes/narrow_corridors.yaml}
 mission: {start: [0.0, 0.0, 0.0], goal: [9.5, 0.0], goal_tolerance: 0.3, success: goal}
-topomap: {recorder: {extends: ../../../methods/topomap_recorder.yaml, pipeline: {guidance: {clearance_margin: 0.03, max_iterations: 20000}}}, spacing: 0.5}
+topomap: {recorder: {extends: ../../../methods/topomap_recorder_narrow.yaml}, spacing: 0.5}
 methods:
   saferpath: {label: "SaferPath (NoMaD, first sample)", extends: ../../../methods/saferpath_narrow.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
   nomad_mpc: {label: "NoMaD + MPC (control)", extends: ../../../methods/guidance_mpc.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}

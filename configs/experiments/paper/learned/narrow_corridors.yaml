@@ -10,7 +10,7 @@ time_limit: 120
 robot: {extends: ../../../robots/turtlebot3_pitched.yaml}
 scene: {extends: ../../../scenes/narrow_corridors.yaml}
 mission: {start: [0.0, 0.0, 0.0], goal: [9.5, 0.0], goal_tolerance: 0.3, success: goal}
-topomap: {recorder: {extends: ../../../methods/topomap_recorder.yaml, pipeline: {guidance: {clearance_margin: 0.03, max_iterations: 20000}}}, spacing: 0.5}
+topomap: {recorder: {extends: ../../../methods/topomap_recorder_narrow.yaml}, spacing: 0.5}
 methods:
   gnm_baseline: {label: "GNM (+ PD)", extends: ../../../methods/baseline_sim_models.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_gnm.yaml}}}
   gnm_saferpath: {label: "SaferPath on GNM", extends: ../../../methods/saferpath_narrow.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_gnm.yaml}}}
