@@ -27,16 +27,23 @@ class Malformed(Exception):
     """A problem with one trajectory or the dataset folder."""
 
 
+def load_json(path: str):
+    """The JSON document at ``path``; Malformed when it is missing or not valid JSON."""
+    if not os.path.isfile(path):
+        raise Malformed(f"{path}: missing")
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except json.JSONDecodeError as e:
+        raise Malformed(f"{path}: not valid JSON ({e})") from None
+
+
 def trajectory_names(data: str) -> List[str]:
     """Names from manifest.json "trajectories", or the sub-folders holding a traj_data.json."""
     manifest = os.path.join(data, "manifest.json")
     if not os.path.isfile(manifest):
         raise Malformed(f"{manifest}: missing (not a simulator dataset folder?)")
-    try:
-        with open(manifest) as f:
-            doc = json.load(f)
-    except json.JSONDecodeError as e:
-        raise Malformed(f"{manifest}: not valid JSON ({e})") from None
+    doc = load_json(manifest)
     entries = doc.get("trajectories")
     if isinstance(entries, list) and entries:
         names = []
@@ -55,13 +62,7 @@ def trajectory_names(data: str) -> List[str]:
 def read_json_trajectory(folder: str):
     """(position (N, 2), yaw (N,)) from traj_data.json, with the frames checked."""
     path = os.path.join(folder, "traj_data.json")
-    if not os.path.isfile(path):
-        raise Malformed(f"{path}: missing")
-    try:
-        with open(path) as f:
-            doc = json.load(f)
-    except json.JSONDecodeError as e:
-        raise Malformed(f"{path}: not valid JSON ({e})") from None
+    doc = load_json(path)
     if not isinstance(doc, dict) or "position" not in doc or "yaw" not in doc:
         raise Malformed(f"{path}: needs the keys \"position\" and \"yaw\"")
     try:

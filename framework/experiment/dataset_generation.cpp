@@ -29,6 +29,10 @@
 namespace saferpath::experiment {
 namespace fs = std::filesystem;
 
+// trajectory.json: every field under its own name (to_json / from_json).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrajectorySummary, name, index, family, world_seed, attempt, frames, length, outcome,
+                                   truncated, camera_pitch, split, world)
+
 namespace {
 
 std::vector<std::string> family_names() {
@@ -64,29 +68,6 @@ std::string format_index(int i) {
   std::ostringstream s;
   s << std::setw(5) << std::setfill('0') << i;
   return s.str();
-}
-
-nlohmann::json to_json(const TrajectorySummary& t) {
-  return {{"name", t.name},     {"index", t.index},       {"family", t.family},   {"world_seed", t.world_seed},
-          {"attempt", t.attempt}, {"frames", t.frames},   {"length", t.length},   {"outcome", t.outcome},
-          {"truncated", t.truncated}, {"camera_pitch", t.camera_pitch}, {"split", t.split}, {"world", t.world}};
-}
-
-TrajectorySummary summary_from_json(const nlohmann::json& j) {
-  TrajectorySummary t;
-  t.name = j.at("name");
-  t.index = j.at("index");
-  t.family = j.at("family");
-  t.world_seed = j.at("world_seed");
-  t.attempt = j.at("attempt");
-  t.frames = j.at("frames");
-  t.length = j.at("length");
-  t.outcome = j.at("outcome");
-  t.truncated = j.at("truncated");
-  t.camera_pitch = j.at("camera_pitch");
-  t.split = j.at("split");
-  t.world = j.at("world");
-  return t;
 }
 
 TrajectoryPoses poses_from_json(const nlohmann::json& j) {
@@ -133,7 +114,7 @@ std::vector<Frame> drive(const DatasetSpec& spec, const ProceduralWorld& generat
   int failed = 0;
   const FrameObserver observer = [&](const Observation& obs, const FrameReport& report) {
     Frame f;
-    f.rgb = obs.rgb.clone();
+    f.rgb = obs.rgb;  // run_trial renders every frame into fresh buffers
     f.pose = obs.state.pose;
     f.contact = world.in_collision(obs.state.pose, robot.footprint);
     failed += report.stage_failed ? 1 : 0;
@@ -279,7 +260,7 @@ DatasetResult generate_dataset(const DatasetSpec& spec, const PluginRegistry& re
     const fs::path folder = out / name;
     if (fs::exists(folder / "trajectory.json")) {
       try {
-        kept.push_back(summary_from_json(nlohmann::json::parse(read_text_file(folder / "trajectory.json"))));
+        kept.push_back(nlohmann::json::parse(read_text_file(folder / "trajectory.json")).get<TrajectorySummary>());
         poses.push_back(poses_from_json(nlohmann::json::parse(read_text_file(folder / "traj_data.json"))));
         ++result.resumed;
         continue;
@@ -344,7 +325,7 @@ DatasetResult generate_dataset(const DatasetSpec& spec, const PluginRegistry& re
     }
     write_text_file(staging / "traj_data.json", trajectory_json(p));
     write_text_file(staging / "scene.yaml", "# " + generated.summary + "\n" + generated.scene_yaml);
-    write_text_file(staging / "trajectory.json", to_json(t).dump(2) + "\n");
+    write_text_file(staging / "trajectory.json", nlohmann::json(t).dump(2) + "\n");
     fs::remove_all(folder, ec);
     fs::rename(staging, folder);
     kept.push_back(t);
@@ -363,7 +344,7 @@ DatasetResult generate_dataset(const DatasetSpec& spec, const PluginRegistry& re
     (t.split == "test" ? test : train) += t.name + "\n";
     per_family[t.family].first += 1;
     per_family[t.family].second += t.frames;
-    list.push_back(to_json(t));
+    list.push_back(t);
   }
   fs::create_directories(out / "splits" / "train");
   fs::create_directories(out / "splits" / "test");

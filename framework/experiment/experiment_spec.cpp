@@ -166,12 +166,11 @@ ExperimentDocument load_experiment(const std::string& path, const std::vector<st
     s.region = {{r[0], r[1]}, {r[2], r[3]}};
   }
 
-  const auto method_spec = method_from_parameters;
-  for (const auto& [name, method] : p.get_section_map("methods")) s.methods.push_back(method_spec(name, method));
+  for (const auto& [name, method] : p.get_section_map("methods")) s.methods.push_back(method_from_parameters(name, method));
   s.has_topomap = p.has("topomap");
   if (s.has_topomap) {
     const Parameters& t = p.get_section("topomap");
-    s.topomap.recorder = method_spec("topomap_recorder", t.get_section("recorder"));
+    s.topomap.recorder = method_from_parameters("topomap_recorder", t.get_section("recorder"));
     s.topomap.recorder_yaml = to_yaml(to_config_node(t.get_section("recorder")));
     s.topomap.every = t.get_enum("every") == "time" ? TopomapSpec::Every::kTime : TopomapSpec::Every::kDistance;
     s.topomap.spacing = t.get_double("spacing");

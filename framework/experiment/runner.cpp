@@ -29,10 +29,6 @@ namespace saferpath::experiment {
 namespace fs = std::filesystem;
 namespace {
 
-std::string read_file(const fs::path& p) { return read_text_file(p); }
-
-// Atomic: a killed run never leaves a half-written summary.
-void write_file(const fs::path& p, const std::string& text) { write_text_file(p, text); }
 
 struct Task {
   int trial;
@@ -59,7 +55,7 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
   if (fs::exists(trials_path) && fs::file_size(trials_path) > 0) {
     if (!options.resume)
       throw std::runtime_error(out.string() + " already holds results; use --resume to finish them or another --out");
-    if (read_file(out / "config.yaml") != config)
+    if (read_text_file(out / "config.yaml") != config)
       throw std::runtime_error("cannot resume: " + (out / "config.yaml").string() +
                                " differs from this experiment's resolved configuration");
     records = read_trial_records(trials_path.string());
@@ -68,10 +64,10 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
     std::string trial_lines, timing_lines;
     for (const TrialRecord& r : records) trial_lines += to_json_line(r) + "\n";
     for (const TrialTimings& t : timings) timing_lines += to_json_line(t) + "\n";
-    write_file(trials_path, trial_lines);
-    write_file(timings_path, timing_lines);
+    write_text_file(trials_path, trial_lines);
+    write_text_file(timings_path, timing_lines);
   }
-  write_file(out / "config.yaml", config);
+  write_text_file(out / "config.yaml", config);
 
   std::set<std::pair<std::string, int>> done;
   for (const TrialRecord& r : records) done.insert({r.method, r.trial});
@@ -235,8 +231,8 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
   if (failure) std::rethrow_exception(failure);
 
   result.summaries = summarize(spec, records, timings);
-  write_file(out / "summary.csv", summary_csv(result.summaries));
-  write_file(out / "summary.md", summary_markdown(spec, result.summaries));
+  write_text_file(out / "summary.csv", summary_csv(result.summaries));
+  write_text_file(out / "summary.md", summary_markdown(spec, result.summaries));
   if (options.figures && spec.paths_figure)
     for (const MethodSpec& m : spec.methods)
       write_paths_figure(spec, m.name, records, (out / ("paths_" + m.name + ".png")).string());
@@ -256,7 +252,7 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
                              {"workers", options.workers == Workers::kProcesses ? "processes" : "threads"},
                              {"host_threads", std::thread::hardware_concurrency()}};
   for (int t = 0; t < spec.trials; ++t) manifest["trial_seeds"].push_back(trial_seed(spec.seed, t));
-  write_file(out / "manifest.json", manifest.dump(2) + "\n");
+  write_text_file(out / "manifest.json", manifest.dump(2) + "\n");
   return result;
 }
 

@@ -102,7 +102,7 @@ RecordedTopomap record_topomap(const ExperimentSpec& spec, const TopomapSpec& to
     Node n;
     n.time = obs.time;
     n.pose = obs.state.pose;
-    n.rgb = obs.rgb.clone();
+    n.rgb = obs.rgb;  // run_trial renders every frame into fresh buffers
     nodes.push_back(std::move(n));
     travelled = 0.0;
   };
@@ -117,7 +117,6 @@ RecordedTopomap record_topomap(const ExperimentSpec& spec, const TopomapSpec& to
       keep(obs);
     }
     last_frame = obs;
-    last_frame.rgb = obs.rgb.clone();
   };
   const TrialResult result = run_trial(recording, 0, index, registry, logger.child("topomap"), observer, shared);
   const TrialRecord& r = result.record;
