@@ -48,3 +48,7 @@ saferpath_add_benchmark(bench_models
   SOURCES models_bench.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/nomad/nomad_model.cpp
           ${PROJECT_SOURCE_DIR}/plugins/guidance/nomad/ddpm.cpp
   LINK saferpath_models_common INCLUDE ${PROJECT_SOURCE_DIR}/plugins/guidance/nomad)
+
+# The `octomap` mapper: memory updates per frame, the whole plugin, fused look-ups.
+saferpath_add_benchmark(bench_octomap SOURCES octomap_bench.cpp LINK saferpath_octomap_memory
+  DEPENDS saferpath_mapper_octomap saferpath_mapper_tsm saferpath_depth_sim_depth)

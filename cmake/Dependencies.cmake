@@ -43,3 +43,11 @@ find_library(OMPL_LIBRARY ompl HINTS ${OMPL_LIBRARY_DIRS} REQUIRED)
 add_library(saferpath_ompl INTERFACE)
 target_include_directories(saferpath_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(saferpath_ompl INTERFACE ${OMPL_LIBRARY} Eigen3::Eigen)
+
+# OctoMap and its dynamicEDT3D distance transform (the `octomap` mapper). The octomap config
+# gives imported targets `octomap` / `octomath`; dynamicEDT3D gives variables only.
+find_package(octomap 1.9 REQUIRED)
+find_package(dynamicEDT3D 1.9 REQUIRED)
+add_library(saferpath_octomap INTERFACE)
+target_include_directories(saferpath_octomap SYSTEM INTERFACE ${OCTOMAP_INCLUDE_DIRS} ${DYNAMICEDT3D_INCLUDE_DIRS})
+target_link_libraries(saferpath_octomap INTERFACE ${DYNAMICEDT3D_LIBRARIES} ${OCTOMAP_LIBRARIES})

@@ -13,6 +13,7 @@ set(SAFERPATH_PLUGIN_FOLDERS
   mapper/none
   mapper/tsm
   mapper/score_memory
+  mapper/octomap
   refiner/passthrough
   refiner/mp_sves
   refiner/nlopt

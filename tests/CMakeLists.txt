@@ -136,3 +136,8 @@ saferpath_add_test(models_tests LABELS core
 target_include_directories(models_tests PRIVATE ${_nomad} ${_dav2})
 add_dependencies(models_tests saferpath_guidance_gnm saferpath_guidance_vint saferpath_guidance_nomad
                  saferpath_depth_depth_anything_v2)
+saferpath_add_test(octomap_mapper_tests LABELS core SOURCES plugins/octomap_mapper_test.cpp
+                   LINK saferpath_octomap_memory)
+target_include_directories(octomap_mapper_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/mapper/octomap)
+add_dependencies(octomap_mapper_tests saferpath_mapper_octomap saferpath_mapper_tsm saferpath_mapper_none
+                 saferpath_depth_sim_depth)

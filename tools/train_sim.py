@@ -217,18 +217,23 @@ def main(argv=None) -> int:
     warmup = schedule.warmup_steps_for(args.warmup_epochs, per_epoch, total)
     up = schedule.UPSTREAM[args.model]
 
-    plan = {"total_steps": total, "warmup_steps": warmup, "from_budget": False}
+    plan = {"total_steps": total, "warmup_steps": warmup, "from_budget": False, "refits": 0}
     fit_to_budget = args.max_minutes is not None and not args.epochs_given
 
     def lr_at(step: int) -> float:
-        # With --max-minutes and no --epochs, the schedule is fitted to the budget once, after 5 steps
-        # (90% of the remaining time at the mean step time so far), so that warm-up and cosine fit the run.
-        if fit_to_budget and step == 5 and not plan["from_budget"]:
-            left = budget.max_s - budget.elapsed()
-            est = 5 + int(0.9 * left / max(budget.elapsed() / 5, 1e-6))
-            plan.update(total_steps=min(total, est), from_budget=True)
-            plan["warmup_steps"] = schedule.warmup_steps_for(args.warmup_epochs, per_epoch, plan["total_steps"])
-            log(f"schedule fitted to the budget: {plan['total_steps']} steps, warm-up {plan['warmup_steps']}")
+        # With --max-minutes and no --epochs, the schedule's length is fitted to the budget: first after 5
+        # steps, then again every REFIT_EVERY steps, at the mean time per step so far (validations
+        # included), so that a slow start, a slower phase of the machine or the validations cannot end
+        # the cosine before the budget does (the first NoMaD run reached lr 0 at step 380 of 536).
+        if fit_to_budget and step >= 5 and (step == 5 or step % schedule.REFIT_EVERY == 0):
+            fitted = schedule.steps_within_budget(step, budget.elapsed(), budget.max_s)
+            plan.update(total_steps=min(total, fitted), from_budget=True)
+            if not plan["refits"]:  # the warm-up is set once, at the first fit, so that the ramp stays smooth
+                plan["warmup_steps"] = schedule.warmup_steps_for(args.warmup_epochs, per_epoch, plan["total_steps"])
+            plan["refits"] += 1
+            if plan["refits"] == 1 or step % (10 * schedule.REFIT_EVERY) == 0:
+                log(f"schedule fitted to the budget at step {step}: {plan['total_steps']} steps, "
+                    f"warm-up {plan['warmup_steps']}")
         return schedule.lr_factor(step, plan["total_steps"], plan["warmup_steps"], up["scheduler"])
 
     budget = loop.Budget(args.max_minutes, args.max_steps)

@@ -13,13 +13,13 @@ make_test_models.py's tolerances and DDPM noise seed, and MODEL_DIR/golden_check
 differences (OpenCV vs PyTorch, PIL vs INTER_AREA, sensitivity to preprocessing mistakes).
 
 Inputs: real frames of the first trajectory of DATA/splits/test/traj_names.txt, written as RGB PNG to
-ROOT/golden_inputs/ (ROOT = the folder holding the model folders, e.g. models/sim; shared by all
-models): frame_<i>.png for i = 0, ws, ..., C*ws (ws = the training's --waypoint-spacing from
+ROOT/golden_inputs/ws<ws>/ (ROOT = the folder holding the model folders, e.g. models/sim; shared by all
+models trained with waypoint spacing ws): frame_<i>.png for i = 0, ws, ..., C*ws (ws = the training's --waypoint-spacing from
 metrics.json, C = the largest context_size of gnm/vint/nomad and of the given models, so the shared
 frames do not depend on which models are passed) and goal.png = frame C*ws + 8*ws. Each golden.json
 lists the frames its model sees, oldest first (its context_size + 1 newest of them). Every image path in
 golden.json is relative to ROOT; graph file names are relative to MODEL_DIR (as in the fixtures).
-golden_inputs/inputs.json records where the frames came from; a later run that would write different
+golden_inputs/ws<ws>/inputs.json records where the frames came from; a later run that would write different
 frames stops (exit 2) rather than break the golden.json files of the other models.
 
 The exported graphs in MODEL_DIR are run with OpenCV's DNN module on the golden inputs. Exit status:
@@ -46,6 +46,11 @@ from saferpath_models.training import presets, report  # noqa: E402
 from saferpath_models.training.nomad_module import NoMaDParts  # noqa: E402
 
 INPUTS = "golden_inputs"
+
+
+def inputs_folder(spacing: int) -> str:
+    """The golden_inputs subfolder of the frames for models trained with this waypoint spacing."""
+    return f"{INPUTS}/ws{spacing}"
 GOAL_STEPS = 8
 MODELS = ("gnm", "vint", "nomad")
 NAV_KEYS = ["image_size", "context_size", "len_traj_pred", "learn_angle", "obs_encoding_size"]
@@ -112,7 +117,7 @@ class Trained:
 
 
 def prepare_inputs(data: str, root: str, spacing: int, context: int) -> dict:
-    """Writes ROOT/golden_inputs (frames, goal.png, inputs.json); returns inputs.json's content."""
+    """Writes ROOT/golden_inputs/ws<spacing> (frames, goal.png, inputs.json); returns inputs.json's content."""
     name = ds.read_split(data, "test")[0]
     n = len(ds.load_trajectory(data, name)["position"])
     current = context * spacing
@@ -127,7 +132,8 @@ def prepare_inputs(data: str, root: str, spacing: int, context: int) -> dict:
            "frames": {f"frame_{i}.png": f"{name}/{i}.jpg" for i in frames},
            "goal": {"goal.png": f"{name}/{goal}.jpg"},
            "written_by": "tools/write_sim_golden.py (RGB PNG, as saferpath_models.images.write_rgb)"}
-    folder = os.path.join(root, INPUTS)
+    doc["folder"] = inputs_folder(spacing)
+    folder = os.path.join(root, doc["folder"])
     record = os.path.join(folder, "inputs.json")
     if os.path.isfile(record):
         old = read_json(record)
@@ -150,7 +156,7 @@ def context_frames(t: Trained, inputs: dict):
     c = t.cfg["context_size"]
     if c + 1 > len(names):
         raise Error(f"{t.folder}: context_size {c} needs {c + 1} frames, golden_inputs has {len(names)}")
-    return [f"{INPUTS}/{f}" for f in names[-(c + 1):]]
+    return [f"{inputs['folder']}/{f}" for f in names[-(c + 1):]]
 
 
 def check_graph_shapes(t: Trained, graph: dict) -> None:
@@ -169,14 +175,14 @@ def nav_doc(t: Trained, inputs: dict):
     """GNM / ViNT golden.json and checks (as make_test_models.make_nav)."""
     cfg, name = t.cfg, t.kind
     frames = context_frames(t, inputs)
-    g = golden.nav_golden(t.parts["model"], cfg, t.root, frames, f"{INPUTS}/goal.png",
+    g = golden.nav_golden(t.parts["model"], cfg, t.root, frames, f"{inputs['folder']}/goal.png",
                           os.path.join(t.folder, "model.onnx"))
     doc = {
         "model": dict(fixtures.model_section(cfg, NAV_KEYS), size=t.preset, action_params=4 if cfg["learn_angle"] else 2),
         "graph": {"file": "model.onnx", "inputs": {"obs_img": [1, 3 * (cfg["context_size"] + 1)] + cfg["image_size"][::-1],
                                                    "goal_img": [1, 3] + cfg["image_size"][::-1]},
                   "outputs": {"dist": [1, 1], "action": [1, cfg["len_traj_pred"], 4 if cfg["learn_angle"] else 2]}},
-        "inputs": {"frames": frames, "goal": f"{INPUTS}/goal.png"},
+        "inputs": {"frames": frames, "goal": f"{inputs['folder']}/goal.png"},
         "tolerance": fixtures.TOLERANCE[name],
         **g["outputs"],
     }
@@ -190,7 +196,7 @@ def nomad_doc(t: Trained, inputs: dict):
     cfg, s = t.cfg, t.num_samples
     frames = context_frames(t, inputs)
     paths = {k: os.path.join(t.folder, f"{k}.onnx") for k in ("encoder", "unet", "dist")}
-    g = golden.nomad_golden(t.parts, cfg, t.root, frames, f"{INPUTS}/goal.png", paths, s, fixtures.SEED)
+    g = golden.nomad_golden(t.parts, cfg, t.root, frames, f"{inputs['folder']}/goal.png", paths, s, fixtures.SEED)
     d, steps, n = cfg["encoding_size"], cfg["len_traj_pred"], cfg["num_diffusion_iters"]
     tol = {k: fixtures.TOLERANCE[k] for k in ("encoder", "dist", "unet", "ddpm")}
     doc = {
@@ -204,7 +210,7 @@ def nomad_doc(t: Trained, inputs: dict):
             "unet.onnx": {"inputs": {"sample": [s, steps, 2], "timestep": [1], "global_cond": [s, d]},
                           "outputs": {"noise_pred": [s, steps, 2]}},
             "dist.onnx": {"inputs": {"obsgoal_cond": [1, d]}, "outputs": {"dist": [1, 1]}}},
-        "inputs": {"frames": frames, "goal": f"{INPUTS}/goal.png", "goal_mask": [0, 1]},
+        "inputs": {"frames": frames, "goal": f"{inputs['folder']}/goal.png", "goal_mask": [0, 1]},
         "tolerance": tol,
         **g["outputs"],
     }
@@ -245,19 +251,16 @@ def main(argv=None) -> int:
             roots.setdefault(t.root, []).append(t)
         inputs = {}
         for root, group in roots.items():
-            spacing = {t.spacing for t in group}
-            if len(spacing) != 1:
-                raise Error(f"{root}: models trained with different waypoint spacings "
-                            f"{ {os.path.basename(t.folder): t.spacing for t in group} } cannot share {INPUTS}/")
             context = max([configs.FULL[m]["context_size"] for m in MODELS] + [t.cfg["context_size"] for t in group])
-            inputs[root] = prepare_inputs(args.data, root, spacing.pop(), context)
+            for spacing in sorted({t.spacing for t in group}):
+                inputs[(root, spacing)] = prepare_inputs(args.data, root, spacing, context)
     except (Error, ds.DatasetError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     ok = True
     for t in trained:
         try:
-            doc, checks, passed = (nomad_doc if t.kind == "nomad" else nav_doc)(t, inputs[t.root])
+            doc, checks, passed = (nomad_doc if t.kind == "nomad" else nav_doc)(t, inputs[(t.root, t.spacing)])
         except Error as e:
             print(f"error: {e}", file=sys.stderr)
             return 2

@@ -1,11 +1,12 @@
 # The sim-trained NoMaD (models/sim/nomad: docs/models.md section 9) as a guidance block, in
-# navigate mode on the topomap the experiment records per trial. Trained with waypoint_spacing 2
-# on 2 Hz frames: context frames 2 camera frames apart, one model unit = 2 x 0.1135 m.
+# navigate mode on the topomap the experiment records per trial. Trained with waypoint_spacing 1
+# (upstream's) on 2 Hz frames: context frames one camera frame apart, one model unit = the data's
+# 0.1042 m, the expert's 0.2083 m/s (waypoints 0.5 s apart).
 plugin: nomad
 model_dir: ../../models/sim/nomad
-context_stride: 2
-metric_scale: 0.227
-nominal_speed: 0.227
+context_stride: 1
+metric_scale: 0.1042
+nominal_speed: 0.2083
 # Nodes searched around the closest one: 2 (upstream deployment 4) — each node is one network call
 # per frame, and nodes here are 0.5 m apart (docs/models.md section 9).
 radius: 2

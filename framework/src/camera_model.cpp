@@ -58,6 +58,12 @@ std::array<double, 3> CameraModel::robot_to_camera(double x, double y, double z)
           r[6] * dx + r[7] * dy + r[8] * dz};
 }
 
+std::array<double, 3> CameraModel::camera_to_robot(double X, double Y, double Z) const {
+  const auto& r = rotation_;  // rows: the camera axes in robot coordinates, so robot = R^T cam + t
+  return {r[0] * X + r[3] * Y + r[6] * Z + mount_.x_offset, r[1] * X + r[4] * Y + r[7] * Z + mount_.y_offset,
+          r[2] * X + r[5] * Y + r[8] * Z + mount_.height};
+}
+
 std::optional<Pixel> CameraModel::project(double x, double y, double z) const {
   const auto [X, Y, Z] = robot_to_camera(x, y, z);
   if (!(Z > kMinDepth)) return std::nullopt;

@@ -27,6 +27,7 @@ sys.path.insert(0, TOOLS)
 
 from saferpath_models.training import dataset as ds  # noqa: E402
 from saferpath_models.training import labels  # noqa: E402
+from saferpath_models.training import schedule  # noqa: E402
 
 SPACING = 0.25
 FRAMES = 20
@@ -73,6 +74,25 @@ def env():
     """Child environment: two threads, no BLAS oversubscription."""
     e = dict(os.environ, OMP_NUM_THREADS="2", OPENBLAS_NUM_THREADS="1")
     return e
+
+
+class ScheduleTest(unittest.TestCase):
+    """Known answers of the learning-rate schedule and its fit to a time budget."""
+
+    def test_cosine_after_warm_up(self):
+        self.assertAlmostEqual(schedule.lr_factor(0, 100, 10, "cosine"), 0.1)
+        self.assertAlmostEqual(schedule.lr_factor(9, 100, 10, "cosine"), 1.0)
+        self.assertAlmostEqual(schedule.lr_factor(10, 100, 10, "cosine"), 1.0)
+        self.assertAlmostEqual(schedule.lr_factor(55, 100, 10, "cosine"), 0.5)
+        self.assertAlmostEqual(schedule.lr_factor(100, 100, 10, "cosine"), 0.0)
+        self.assertAlmostEqual(schedule.lr_factor(70, 100, 0, None), 1.0)
+
+    def test_budget_fit_uses_the_mean_step_time_so_far(self):
+        # 10 steps in 20 s (2 s a step), 120 s budget: 0.95 * 100 s / 2 s = 47 more steps.
+        self.assertEqual(schedule.steps_within_budget(10, 20.0, 120.0), 57)
+        # A slower phase (now 4 s a step) shortens the plan; the end never falls behind the current step.
+        self.assertEqual(schedule.steps_within_budget(20, 80.0, 120.0), 29)
+        self.assertEqual(schedule.steps_within_budget(30, 130.0, 120.0), 31)
 
 
 class TrainSimTest(unittest.TestCase):

@@ -35,3 +35,4 @@ methods:
                pipeline: {guidance: *guidance, refiner: {plugin: scaling_nlp, solver: slsqp, threshold: -0.1, tube_margin: 0.0,
                                                          min_forward_from: blind_zone, min_forward_length: 0.25}}}
   wo_em: {label: "w/o Em", extends: ../../methods/saferpath_narrow.yaml, pipeline: {guidance: *guidance, supervisor: passthrough}}
+  with_memory: {label: "with memory (octomap)", extends: ../../methods/saferpath_narrow_memory.yaml, pipeline: {guidance: *guidance}}

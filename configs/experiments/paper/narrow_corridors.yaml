@@ -14,3 +14,4 @@ methods:
              pipeline: {guidance: &guidance {plugin: route, waypoints: 8, spacing: 0.25, clearance_margin: 0.03, max_iterations: 20000, planning_time: 60}}}
   guidance_mpc: {label: "Guidance + MPC (control)", extends: ../../methods/guidance_mpc.yaml, pipeline: {guidance: *guidance}}
   saferpath: {label: SaferPath, extends: ../../methods/saferpath_narrow.yaml, pipeline: {guidance: *guidance}}
+  saferpath_memory: {label: "SaferPath + memory (octomap)", extends: ../../methods/saferpath_narrow_memory.yaml, pipeline: {guidance: *guidance}}

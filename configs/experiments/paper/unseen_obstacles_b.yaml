@@ -15,3 +15,4 @@ methods:
              pipeline: {guidance: &guidance {plugin: route, waypoints: 8, spacing: 0.25, planning_time: 60}}}
   guidance_mpc: {label: "Guidance + MPC (control)", extends: ../../methods/guidance_mpc.yaml, pipeline: {guidance: *guidance}}
   saferpath: {label: SaferPath, extends: ../../methods/saferpath.yaml, pipeline: {guidance: *guidance}}
+  saferpath_memory: {label: "SaferPath + memory (octomap)", extends: ../../methods/saferpath_memory.yaml, pipeline: {guidance: *guidance}}

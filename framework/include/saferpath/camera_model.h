@@ -63,6 +63,10 @@ class CameraModel {
   // A point in robot-frame coordinates (metres, z up) expressed in the camera optical frame.
   std::array<double, 3> robot_to_camera(double x, double y, double z) const;
 
+  // The inverse of robot_to_camera(): a point of the camera optical frame (X right, Y down,
+  // Z along the optical axis, metres) in robot-frame coordinates (x forward, y left, z up).
+  std::array<double, 3> camera_to_robot(double X, double Y, double Z) const;
+
   // Projects a robot-frame 3-D point to a pixel. nullopt when the point is not in front of the
   // camera (depth along the optical axis <= 1e-6 m). The pixel may lie outside the image.
   std::optional<Pixel> project(double x, double y, double z) const;

@@ -47,3 +47,16 @@ def lr_factor(step: int, total_steps: int, warmup_steps: int, scheduler) -> floa
 def warmup_steps_for(warmup_epochs: float, steps_per_epoch: int, total_steps: int) -> int:
     """Warm-up length in steps, at most total_steps // 5."""
     return int(min(warmup_epochs * steps_per_epoch, total_steps // 5))
+
+
+# How often (optimiser steps) a budget-fitted schedule re-estimates its length.
+REFIT_EVERY = 25
+
+
+def steps_within_budget(steps_done: int, elapsed_s: float, budget_s: float, use: float = 0.95) -> int:
+    """Total steps that fit in ``budget_s`` at the mean time per step so far (``use`` of the time left).
+
+    Never fewer than ``steps_done + 1``: the schedule's end stays ahead of the current step."""
+    per_step = max(elapsed_s / max(steps_done, 1), 1e-6)
+    left = max(0.0, budget_s - elapsed_s)
+    return steps_done + max(1, int(use * left / per_step))
