@@ -32,7 +32,7 @@ saferpath_add_benchmark(bench_tsm
 
 # Refiners on TSM fields of rendered scenes: MP-SVES settings and the Ipopt comparison.
 saferpath_add_benchmark(bench_refiners SOURCES refiner_bench.cpp LINK opencv_imgproc
-  DEPENDS saferpath_mapper_tsm saferpath_depth_sim_depth saferpath_refiner_mp_sves saferpath_refiner_ipopt)
+  DEPENDS saferpath_mapper_tsm saferpath_mapper_octomap saferpath_depth_sim_depth saferpath_refiner_mp_sves saferpath_refiner_ipopt)
 
 # Simulator: rendering, clearance, physics step.
 saferpath_add_benchmark(bench_sim SOURCES sim_bench.cpp LINK saferpath::sim)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../tests/plugins/tsm_test_support.h"
+#include "build_plugins.h"
 #include "occupancy_memory.h"
 #include "saferpath/traversability_mapper.h"
 #include "scan_sources.h"
@@ -21,14 +22,7 @@ namespace {
 
 using namespace saferpath;
 
-const PluginRegistry& registry() {
-  static const PluginRegistry* r = [] {
-    auto* reg = new PluginRegistry(Logger(LogLevel::kOff));
-    reg->load_directories({SAFERPATH_BUILD_PLUGIN_DIR});
-    return reg;
-  }();
-  return *r;
-}
+const PluginRegistry& registry() { return bench::build_plugins(); }
 
 // Frames of a drive along odometry +x through a field of boxes (odometry frame), 0.05 m apart.
 struct Drive {
@@ -55,6 +49,16 @@ Drive make_drive(const CameraModel& camera, int frames) {
     d.poses.push_back({px, 0.0, 0.0});
   }
   return d;
+}
+
+// Frame f of the drive as the pipeline would hand it over (grey RGB: the mappers read depth).
+Observation observation_of(const Drive& drive, std::size_t f) {
+  Observation o;
+  o.sequence = f;
+  o.depth = drive.depth[f];
+  o.rgb = cv::Mat(o.depth.size(), CV_8UC3, cv::Scalar(100, 100, 100));
+  o.state.pose = drive.poses[f];
+  return o;
 }
 
 void BM_OctomapDepthUpdate(benchmark::State& state) {
@@ -108,12 +112,7 @@ void BM_OctomapGroundProjectionUpdate(benchmark::State& state) {
   robot.camera = camera;
   auto tsm = test::make_plugin<TraversabilityMapper>(registry(), robot, "{plugin: tsm, depth: sim_depth}", 1);
   std::vector<cv::Mat> images;
-  for (const cv::Mat& depth : drive.depth) {
-    Observation o;
-    o.depth = depth;
-    o.rgb = cv::Mat(depth.size(), CV_8UC3, cv::Scalar(100, 100, 100));
-    images.push_back(tsm->map(o)->image());
-  }
+  for (std::size_t f = 0; f < drive.depth.size(); ++f) images.push_back(tsm->map(observation_of(drive, f))->image());
   const octomap_memory::MemorySettings settings;
   octomap_memory::OccupancyMemory memory(settings);
   octomap_memory::GroundBoundaryScanner scanner(camera, memory.planar_height(), settings.max_range);
@@ -140,12 +139,7 @@ void run_mapper(benchmark::State& state, const std::string& yaml) {
   for (auto _ : state) {
     const std::size_t f = i++ % drive.poses.size();
     if (f == 0) mapper->reset();
-    Observation o;
-    o.sequence = i;
-    o.depth = drive.depth[f];
-    o.rgb = cv::Mat(o.depth.size(), CV_8UC3, cv::Scalar(100, 100, 100));
-    o.state.pose = drive.poses[f];
-    benchmark::DoNotOptimize(mapper->map(o).get());
+    benchmark::DoNotOptimize(mapper->map(observation_of(drive, f)).get());
   }
 }
 void BM_MapperTsm(benchmark::State& state) { run_mapper(state, "{plugin: tsm, depth: sim_depth}"); }
@@ -163,14 +157,7 @@ void run_look_up(benchmark::State& state, const std::string& yaml) {
   const Drive drive = make_drive(robot.camera, 20);
   auto mapper = test::make_plugin<TraversabilityMapper>(registry(), robot, yaml, 1);
   std::shared_ptr<const ScoreField> field;
-  for (std::size_t f = 0; f < drive.poses.size(); ++f) {
-    Observation o;
-    o.sequence = f;
-    o.depth = drive.depth[f];
-    o.rgb = cv::Mat(o.depth.size(), CV_8UC3, cv::Scalar(100, 100, 100));
-    o.state.pose = drive.poses[f];
-    field = mapper->map(o);
-  }
+  for (std::size_t f = 0; f < drive.poses.size(); ++f) field = mapper->map(observation_of(drive, f));
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> x(-0.5, 3.0), y(-1.5, 1.5);
   std::vector<Point2> points(4096);

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "../tests/plugins/tsm_test_support.h"
+#include "build_plugins.h"
 #include "saferpath/refiner.h"
 #include "saferpath/traversability_mapper.h"
 #include "saferpath/tube.h"
@@ -21,14 +22,7 @@ using namespace saferpath;
 
 const std::string kSource = SAFERPATH_SOURCE_DIR;
 
-const PluginRegistry& registry() {
-  static const PluginRegistry* r = [] {
-    auto* reg = new PluginRegistry(Logger(LogLevel::kOff));
-    reg->load_directories({SAFERPATH_BUILD_PLUGIN_DIR});
-    return reg;
-  }();
-  return *r;
-}
+const PluginRegistry& registry() { return bench::build_plugins(); }
 
 RobotDescription go2_robot() {
   RobotDescription r;
@@ -76,13 +70,18 @@ std::unique_ptr<TraversabilityMapper> make_tsm(const RobotDescription& robot) {
   return test::make_plugin<TraversabilityMapper>(registry(), robot, "{plugin: tsm, depth: sim_depth}", 1);
 }
 
-void run_mp_sves(benchmark::State& state, const std::string& yaml, int waypoints) {
+// `mapper_yaml`: the mapper whose fields the cases get (a fresh one per case, so that a memory
+// holds only its own case's frame).
+void run_mp_sves(benchmark::State& state, const std::string& yaml, int waypoints,
+                 const std::string& mapper_yaml = "{plugin: tsm, depth: sim_depth}") {
   const RobotDescription robot = go2_robot();
-  auto tsm = make_tsm(robot);
   auto refiner = test::make_plugin<Refiner>(registry(), robot, yaml, 1);
   std::mt19937_64 rng(5);
   std::vector<Case> cases;
-  for (int i = 0; i < 16; ++i) cases.push_back(make_case(rng, waypoints, *tsm));
+  for (int i = 0; i < 16; ++i) {
+    auto mapper = test::make_plugin<TraversabilityMapper>(registry(), robot, mapper_yaml, 1);
+    cases.push_back(make_case(rng, waypoints, *mapper));
+  }
   const RobotState s;
   std::size_t i = 0, feasible = 0, runs = 0;
   std::int64_t lookups = 0;
@@ -107,6 +106,13 @@ void BM_MpSvesPaperSettings(benchmark::State& state) {
   run_mp_sves(state, "{plugin: mp_sves, particles: 4, samples: 32, iterations: 10}", 8);
 }
 BENCHMARK(BM_MpSvesPaperSettings)->Unit(benchmark::kMicrosecond);
+
+// The same over the `octomap` mapper's fused field (metric memory + TSM; target <= 1.5 ms).
+void BM_MpSvesPaperSettingsOnMemoryField(benchmark::State& state) {
+  run_mp_sves(state, "{plugin: mp_sves, particles: 4, samples: 32, iterations: 10}", 8,
+              "{plugin: octomap, mapper: {plugin: tsm, depth: sim_depth}}");
+}
+BENCHMARK(BM_MpSvesPaperSettingsOnMemoryField)->Unit(benchmark::kMicrosecond);
 
 // The same 200 cases for every formulation, one pass each (the counters are the result):
 // feasible rate, "feasible" outputs that fail an independent dense re-check (robot width,

@@ -266,6 +266,12 @@ TEST(OctomapScoreField, InViewTheMoreConservativeWinsOutOfViewTheMemoryElseThePo
   const auto wide = std::make_shared<ViewField>(-0.8);
   const OctomapScoreField moved(wide, Pose2{-2.0, 0.0, 0.0}, memory_with_box_beside(), {}, "t");
   EXPECT_NEAR(moved.score({2.025, 0.075}), 0.025 - 0.45, 1e-6);
+  // in_view: current — the frame alone inside the view, the memory outside it.
+  const OctomapScoreField frame_first(wide, Pose2{-2.0, 0.0, 0.0}, memory_with_box_beside(), {}, "t",
+                                      InViewFusion::kCurrent);
+  EXPECT_DOUBLE_EQ(frame_first.score({2.025, 0.075}), -0.8);
+  const OctomapScoreField frame_first_here(wide, Pose2{}, memory_with_box_beside(), {}, "t", InViewFusion::kCurrent);
+  EXPECT_NEAR(frame_first_here.score({0.025, 0.275}), 0.025 - 0.25, 1e-6);  // out of view: the memory
 }
 
 TEST(OctomapScoreField, MemoryIsReadThroughTheCapturePoseWithTheRotatedGradient) {

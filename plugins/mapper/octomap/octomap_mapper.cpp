@@ -58,6 +58,10 @@ class OctomapMapper final : public TraversabilityMapper {
                "Depth source: planar = the image reduced to a level scan of the band (nearest band hit per "
                "azimuth), one voxel layer; volumetric = one 3-D ray per measurement over every layer of the band "
                "(keeps obstacle heights; 10-20x the voxels per frame)");
+    s.add_enum("in_view", "max", {"max", "current"},
+               "Inside the current view, where the memory knows the point too: the larger (more conservative) of "
+               "the frame's score and the memory's, or the frame's alone (the memory then answers only outside the "
+               "view)");
     s.add_enum("unobserved", "current", {"current", "free", "obstacle", "value"},
                "Points neither in view nor in the memory: the per-frame field's own value (its view policies), -1, "
                "+1, or unobserved_value");
@@ -77,6 +81,8 @@ class OctomapMapper final : public TraversabilityMapper {
         ground_scanner_(context.robot->camera, memory_.planar_height(), settings_.max_range),
         source_(p.get_enum("source")),
         unobserved_(unobserved_policy(p)),
+        in_view_(p.get_enum("in_view") == "max" ? octomap_memory::InViewFusion::kMax
+                                                : octomap_memory::InViewFusion::kCurrent),
         write_maps_(p.get_path("write_maps")),
         logger_(context.logger) {}
 
@@ -112,7 +118,7 @@ class OctomapMapper final : public TraversabilityMapper {
                 << memory_.tree().size() << " nodes) + " << current->describe();
     if (logger_.enabled(LogLevel::kDebug)) logger_.debug("frame ", observation.sequence, ": ", description.str());
     return std::make_shared<const octomap_memory::OctomapScoreField>(std::move(current), pose, std::move(grid),
-                                                                    unobserved_, description.str());
+                                                                    unobserved_, description.str(), in_view_);
   }
 
  private:
@@ -180,6 +186,7 @@ class OctomapMapper final : public TraversabilityMapper {
   octomap_memory::GroundBoundaryScanner ground_scanner_;
   std::string source_;
   octomap_memory::UnobservedPolicy unobserved_;
+  octomap_memory::InViewFusion in_view_;
   std::string write_maps_;
   Logger logger_;
   std::size_t frames_ = 0;

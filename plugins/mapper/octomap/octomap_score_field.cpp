@@ -8,14 +8,15 @@
 namespace saferpath::octomap_memory {
 
 OctomapScoreField::OctomapScoreField(std::shared_ptr<const ScoreField> current, Pose2 capture, MetricGrid grid,
-                                     UnobservedPolicy unobserved, std::string description)
+                                     UnobservedPolicy unobserved, std::string description, InViewFusion in_view)
     : current_(std::move(current)),
       capture_(capture),
       cos_(std::cos(capture.theta)),
       sin_(std::sin(capture.theta)),
       grid_(std::move(grid)),
       unobserved_(unobserved),
-      description_(std::move(description)) {
+      description_(std::move(description)),
+      in_view_(in_view) {
   if (current_ == nullptr) throw std::invalid_argument("octomap field: no current field");
   if (grid_.score.type() != CV_32FC1 || grid_.known.type() != CV_8UC1 || grid_.score.size() != grid_.known.size() ||
       grid_.score.empty() || !(grid_.resolution > 0))
@@ -58,7 +59,7 @@ double OctomapScoreField::fuse(Point2 p, double current, Point2 current_gradient
   Point2 remembered_gradient{0.0, 0.0};
   const bool known = memory_score(p, remembered, gradient ? &remembered_gradient : nullptr);
   if (current_->is_observed(p)) {
-    if (known && remembered > current) {
+    if (known && in_view_ == InViewFusion::kMax && remembered > current) {
       if (gradient) *gradient = remembered_gradient;
       return remembered;
     }

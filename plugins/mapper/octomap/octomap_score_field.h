@@ -10,6 +10,12 @@
 
 namespace saferpath::octomap_memory {
 
+// How a point inside the current view is scored where the memory knows it too.
+enum class InViewFusion {
+  kMax,      // the larger (more conservative) of the frame's score and the memory's
+  kCurrent,  // the frame's score alone (the memory answers only outside the view)
+};
+
 // What a point neither the current frame nor the memory has observed scores.
 struct UnobservedPolicy {
   enum class Kind { kCurrent, kValue };
@@ -18,7 +24,8 @@ struct UnobservedPolicy {
 };
 
 // Fused score of a ground point p (robot frame at capture):
-//   p in the current view   -> max(current(p), memory(p)) where the memory knows p, else current(p)
+//   p in the current view   -> max(current(p), memory(p)) where the memory knows p (kMax), else
+//                              current(p)
 //   p out of view, known    -> memory(p)
 //   p never observed        -> the unobserved policy
 // "In view" is current->is_observed(p); memory(p) is the bilinear interpolation of the grid's
@@ -27,7 +34,7 @@ struct UnobservedPolicy {
 class OctomapScoreField final : public ScoreField {
  public:
   OctomapScoreField(std::shared_ptr<const ScoreField> current, Pose2 capture, MetricGrid grid,
-                    UnobservedPolicy unobserved, std::string description);
+                    UnobservedPolicy unobserved, std::string description, InViewFusion in_view = InViewFusion::kMax);
 
   void score(const Point2* points, std::size_t count, double* scores) const override;
   // Exact where the fused value is one branch's: that branch's gradient (the memory's bilinear
@@ -57,6 +64,7 @@ class OctomapScoreField final : public ScoreField {
   MetricGrid grid_;
   UnobservedPolicy unobserved_;
   std::string description_;
+  InViewFusion in_view_;
 };
 
 }  // namespace saferpath::octomap_memory

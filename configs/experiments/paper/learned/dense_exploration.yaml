@@ -11,7 +11,7 @@ robot: {extends: ../../../robots/turtlebot3_pitched.yaml}
 scene: {extends: ../../../scenes/dense_field.yaml}
 mission: {start: [0.0, 0.0, 0.0], success: leave_region, region: [-5.0, -5.0, 5.0, 5.0]}
 methods:
-  nomad_baseline: {label: "NoMaD explore (+ PD)", extends: ../../../methods/baseline_sim_models.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml, mode: explore}}}
+  nomad_baseline: {label: "NoMaD explore (+ PD)", extends: ../../../methods/baseline_sim_nomad.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml, mode: explore}}}
   nomad_mpc: {label: "NoMaD explore + MPC (control)", extends: ../../../methods/guidance_mpc.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml, mode: explore}}}
   nomad_saferpath: {label: "SaferPath on NoMaD explore", extends: ../../../methods/saferpath.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml, mode: explore}}}
   nomad_saferpath_safest: {label: "SaferPath on NoMaD explore, safest sample", extends: ../../../methods/saferpath.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml, mode: explore, sample_choice: safest}}}

@@ -14,5 +14,5 @@ topomap: {recorder: {extends: ../../../methods/topomap_recorder_narrow.yaml}, sp
 methods:
   gnm_baseline: {label: "GNM (+ PD)", extends: ../../../methods/baseline_sim_models.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_gnm.yaml}}}
   gnm_saferpath: {label: "SaferPath on GNM", extends: ../../../methods/saferpath_narrow.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_gnm.yaml}}}
-  nomad_baseline: {label: "NoMaD (+ PD)", extends: ../../../methods/baseline_sim_models.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
+  nomad_baseline: {label: "NoMaD (+ PD)", extends: ../../../methods/baseline_sim_nomad.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
   nomad_saferpath: {label: "SaferPath on NoMaD", extends: ../../../methods/saferpath_narrow.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}

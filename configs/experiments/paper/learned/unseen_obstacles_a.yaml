@@ -16,6 +16,6 @@ methods:
   gnm_baseline: {label: "GNM (+ PD)", extends: ../../../methods/baseline_sim_models.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_gnm.yaml}}}
   gnm_mpc: {label: "GNM + MPC (control)", extends: ../../../methods/guidance_mpc.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_gnm.yaml}}}
   gnm_saferpath: {label: "SaferPath on GNM", extends: ../../../methods/saferpath.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_gnm.yaml}}}
-  nomad_baseline: {label: "NoMaD (+ PD)", extends: ../../../methods/baseline_sim_models.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
+  nomad_baseline: {label: "NoMaD (+ PD)", extends: ../../../methods/baseline_sim_nomad.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
   nomad_mpc: {label: "NoMaD + MPC (control)", extends: ../../../methods/guidance_mpc.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
   nomad_saferpath: {label: "SaferPath on NoMaD", extends: ../../../methods/saferpath.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
