@@ -91,7 +91,6 @@ void OccupancyMemory::build_window(Point2 centre) {
   const OcTreeKey hi = tree_.coordToKey(centre.x + half, centre.y + half, 0.0);
   window_min_[0] = lo[0], window_min_[1] = lo[1];
   window_max_[0] = hi[0], window_max_[1] = hi[1];
-  window_centre_ = centre;
   const octomap::point3d bbx_min = tree_.keyToCoord(window_min_), bbx_max = tree_.keyToCoord(window_max_);
   // The transform reads the whole tree inside its box, so earlier change records are moot.
   tree_.resetChangeDetection();

@@ -109,7 +109,6 @@ class OccupancyMemory {
   octomap::OcTree tree_;
   std::unique_ptr<Edt> edt_;
   octomap::OcTreeKey window_min_, window_max_;  // keys of the window's corner voxels (band included)
-  Point2 window_centre_;
   cv::Mat window_known_;  // CV_8UC1 over the window's columns: rows = y keys, cols = x keys
   std::size_t window_builds_ = 0;
 };
