@@ -13,6 +13,10 @@ double ScoreField::score(Point2 point) const {
   return value;
 }
 
+void ScoreField::observed(const Point2* points, std::size_t count, unsigned char* flags) const {
+  for (std::size_t i = 0; i < count; ++i) flags[i] = is_observed(points[i]) ? 1 : 0;
+}
+
 void ScoreField::score_with_gradient(const Point2* points, std::size_t count, double* scores,
                                      Point2* gradients) const {
   score(points, count, scores);
@@ -29,6 +33,10 @@ void ScoreField::score_with_gradient(const Point2* points, std::size_t count, do
   for (std::size_t i = 0; i < count; ++i)
     gradients[i] = {(values[4 * i] - values[4 * i + 1]) / (2 * h),
                     (values[4 * i + 2] - values[4 * i + 3]) / (2 * h)};
+}
+
+void UniformScoreField::observed(const Point2*, std::size_t count, unsigned char* flags) const {
+  for (std::size_t i = 0; i < count; ++i) flags[i] = 1;
 }
 
 void UniformScoreField::score(const Point2* points, std::size_t count, double* scores) const {

@@ -4,12 +4,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "cpu_features.h"
+#include "fused_lookup.h"
 #include "occupancy_memory.h"
 #include "octomap_score_field.h"
 #include "saferpath/config_error.h"
@@ -273,6 +279,115 @@ TEST(OctomapScoreField, InViewTheMoreConservativeWinsOutOfViewTheMemoryElseThePo
   const OctomapScoreField frame_first_here(wide, Pose2{}, memory_with_box_beside(), {}, "t", InViewFusion::kCurrent);
   EXPECT_NEAR(frame_first_here.score({0.025, 0.275}), 0.025 - 0.25, 1e-6);  // out of view: the memory
 }
+
+// A current field with a score that varies everywhere and a wedge-shaped view (x > |y|, x < 2).
+class WedgeField final : public ScoreField {
+ public:
+  void score(const Point2* p, std::size_t n, double* s) const override {
+    for (std::size_t i = 0; i < n; ++i)
+      s[i] = is_finite(p[i]) ? (is_observed(p[i]) ? 0.6 * std::sin(3 * p[i].x + 2 * p[i].y) : 0.9) : 1.0;
+  }
+  bool is_observed(Point2 p) const override { return p.x > std::abs(p.y) && p.x < 2.0; }
+  std::string describe() const override { return "wedge"; }
+  using ScoreField::score;
+};
+
+// Points over and beyond a memory's grid, and the ones a look-up must survive.
+std::vector<Point2> fusion_probe_points() {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> coordinate(-7.0, 7.0);
+  std::vector<Point2> points(1021);  // not a multiple of 4 or 8
+  for (Point2& p : points) p = {coordinate(rng), coordinate(rng) * 0.4};
+  points[2] = {std::nan(""), 0.0};
+  points[5] = {0.3, INFINITY};
+  points[8] = {-INFINITY, -INFINITY};
+  points[13] = {0.0, 0.0};
+  return points;
+}
+
+// score()'s batch fusion gives bit for bit what the per-point rule of the class comment says
+// from its parts (the current field's score and visibility, memory_score()), for every
+// policy, through a rotated capture pose, on points over, at the edge of and beyond the grid.
+TEST(OctomapScoreField, BatchFusionIsTheRuleFromItsPartsBitForBit) {
+  OccupancyMemory memory(small_settings());
+  octomap::Pointcloud fan;
+  for (int k = 0; k < 90; ++k)
+    fan.push_back(point3d(static_cast<float>(2.5 * std::cos(k * M_PI / 45)), static_cast<float>(2.5 * std::sin(k * M_PI / 45)), 0.2f));
+  memory.insert({0.0f, 0.0f, 0.2f}, cloud({{0.01f, 0.51f, 0.2f}, {1.21f, -0.39f, 0.2f}}), fan);
+  const MetricGrid grid = memory.snapshot({0.0, 0.0});
+  const auto current = std::make_shared<WedgeField>();
+  const std::vector<Point2> points = fusion_probe_points();
+  struct Case {
+    UnobservedPolicy unobserved;
+    InViewFusion in_view;
+  };
+  for (const Case& c : {Case{{}, InViewFusion::kMax}, Case{{UnobservedPolicy::Kind::kValue, -0.3}, InViewFusion::kMax},
+                        Case{{}, InViewFusion::kCurrent}}) {
+    const OctomapScoreField f(current, Pose2{0.4, -0.2, 0.7}, grid, c.unobserved, "t", c.in_view);
+    std::vector<double> batch(points.size());
+    f.score(points.data(), points.size(), batch.data());
+    std::size_t known_in_view = 0, known_out = 0, unknown = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Point2 p = points[i];
+      double expected = 1.0;
+      if (is_finite(p)) {
+        const double now = current->score(p);
+        double remembered = 0.0;
+        const bool known = f.memory_score(p, remembered, nullptr);
+        if (current->is_observed(p)) {
+          expected = known && c.in_view == InViewFusion::kMax && remembered > now ? remembered : now;
+          known_in_view += known ? 1 : 0;
+        } else if (known) {
+          expected = remembered;
+          ++known_out;
+        } else {
+          expected = c.unobserved.kind == UnobservedPolicy::Kind::kCurrent ? now : c.unobserved.value;
+          ++unknown;
+        }
+      }
+      ASSERT_EQ(std::memcmp(&expected, &batch[i], sizeof(double)), 0)
+          << "point " << i << " (" << p.x << ", " << p.y << "): " << expected << " vs " << batch[i];
+    }
+    EXPECT_GT(known_in_view, 20u);  // every branch is exercised
+    EXPECT_GT(known_out, 50u);
+    EXPECT_GT(unknown, 50u);
+  }
+}
+
+#if defined(__x86_64__) || defined(__i386__)
+// Each vectorised fusion this CPU has gives bit for bit the portable values.
+TEST(OctomapScoreField, EveryInstructionSetGivesThePortableFusionBitForBit) {
+  OccupancyMemory memory(small_settings());
+  octomap::Pointcloud fan;
+  for (int k = 0; k < 90; ++k)
+    fan.push_back(point3d(static_cast<float>(2.5 * std::cos(k * M_PI / 45)), static_cast<float>(2.5 * std::sin(k * M_PI / 45)), 0.2f));
+  memory.insert({0.0f, 0.0f, 0.2f}, cloud({{0.01f, 0.51f, 0.2f}}), fan);
+  const OctomapScoreField f(std::make_shared<WedgeField>(), Pose2{-0.3, 0.1, -2.1}, memory.snapshot({0.0, 0.0}),
+                            {UnobservedPolicy::Kind::kValue, 0.25}, "t");
+  const std::vector<Point2> points = fusion_probe_points();
+  std::vector<double> current(points.size()), in_view(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    current[i] = 0.01 * static_cast<double>(i % 200) - 1.0;
+    in_view[i] = i % 3 == 0 ? 1.0 : 0.0;
+  }
+  std::vector<double> portable(points.size());
+  fuse_portable(f.look_up(), &points[0].x, points.size(), current.data(), in_view.data(), portable.data());
+  using Kernel = std::size_t (*)(const FusedLookUp&, const double*, std::size_t, const double*, const double*, double*);
+  std::vector<std::pair<const char*, Kernel>> kernels;
+  if (simd::cpu_has_avx2()) kernels.push_back({"avx2", &fuse_avx2});
+  if (simd::cpu_has_avx512f()) kernels.push_back({"avx512", &fuse_avx512});
+  if (kernels.empty()) GTEST_SKIP() << "no vector instruction set on this CPU";
+  for (const auto& [name, kernel] : kernels) {
+    std::vector<double> vector(points.size(), -99.0);
+    const std::size_t done = kernel(f.look_up(), &points[0].x, points.size(), current.data(), in_view.data(), vector.data());
+    ASSERT_GT(done, points.size() - 8) << name;
+    for (std::size_t i = 0; i < done; ++i)
+      ASSERT_EQ(std::memcmp(&portable[i], &vector[i], sizeof(double)), 0)
+          << name << " point " << i << ": " << portable[i] << " vs " << vector[i];
+    for (std::size_t i = done; i < points.size(); ++i) EXPECT_EQ(vector[i], -99.0) << name;
+  }
+}
+#endif
 
 TEST(OctomapScoreField, MemoryIsReadThroughTheCapturePoseWithTheRotatedGradient) {
   // A known disc of radius 1.5 m (free rays in every direction) around the hit at (0, 0.5).

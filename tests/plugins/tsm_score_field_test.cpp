@@ -288,6 +288,46 @@ TEST(TsmScoreField, EveryInstructionSetGivesThePortableScoresBitForBit) {
 }
 #endif
 
+// The batch visibility is is_observed() point by point, which is the camera's is_visible()
+// (an independent statement through CameraModel's own projection), in every instruction set.
+TEST(TsmScoreField, BatchVisibilityIsTheCamerasVisibilityPointByPoint) {
+  const CameraModel cam = distorted_camera();
+  const TsmScoreField field(smooth_image(96, 96), cam, ViewPolicy{}, "test");
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> fwd(-1.0, 8.0), lat(-4.0, 4.0);
+  std::vector<Point2> points(1021);
+  for (Point2& p : points) p = {fwd(rng), lat(rng)};
+  points[1] = {std::nan(""), 0.5};
+  points[6] = {1.0, -INFINITY};
+  points[9] = {INFINITY, 0.0};
+  std::vector<unsigned char> batch(points.size(), 7);
+  field.observed(points.data(), points.size(), batch.data());
+  std::size_t visible = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const bool expected = is_finite(points[i]) && cam.is_visible(points[i]);
+    ASSERT_EQ(field.is_observed(points[i]), expected) << i << ": " << points[i].x << ", " << points[i].y;
+    ASSERT_EQ(batch[i], expected ? 1 : 0) << i;
+    visible += expected ? 1 : 0;
+  }
+  EXPECT_GT(visible, 50u);
+  EXPECT_LT(visible, points.size() - 50);
+#if defined(__x86_64__) || defined(__i386__)
+  std::vector<double> portable(points.size());
+  observed_portable(field.look_up(), &points[0].x, points.size(), portable.data());
+  using Kernel = std::size_t (*)(const ScoreLookUp&, const double*, std::size_t, double*);
+  std::vector<std::pair<const char*, Kernel>> kernels;
+  if (simd::cpu_has_avx2()) kernels.push_back({"avx2", &observed_avx2});
+  if (simd::cpu_has_avx512f()) kernels.push_back({"avx512", &observed_avx512});
+  for (const auto& [name, kernel] : kernels) {
+    std::vector<double> vector(points.size(), -99.0);
+    const std::size_t done = kernel(field.look_up(), &points[0].x, points.size(), vector.data());
+    ASSERT_GT(done, points.size() - 8) << name;
+    for (std::size_t i = 0; i < done; ++i) ASSERT_EQ(vector[i], portable[i]) << name << " point " << i;
+    for (std::size_t i = done; i < points.size(); ++i) EXPECT_EQ(vector[i], -99.0) << name;
+  }
+#endif
+}
+
 TEST(TsmScoreField, NearFloorReadsTheSameLateralOffsetAtTheNearestVisibleDistance) {
   // Bottom row: -0.7 left of column 53, +0.5 from it. The nearest floor seen is at
   // x0 = h fy / (95 - cy) = 0.5 * 91.1 / 46.5 = 0.9796 m.

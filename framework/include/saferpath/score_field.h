@@ -34,6 +34,11 @@ class ScoreField {
   // True when the field has measured data at the point (e.g. inside the camera view).
   virtual bool is_observed(Point2 point) const = 0;
 
+  // Batch is_observed(): writes is_observed(points[i]) (1 or 0) to flags[i] for i < count.
+  // The default calls is_observed() per point; fields with a cheaper batch form (the TSM's
+  // projection without its Jacobian) override it with the same answers.
+  virtual void observed(const Point2* points, std::size_t count, unsigned char* flags) const;
+
   // A picture of the field for visualisation: CV_32FC1 in [-1, 1] (image space for a camera
   // mapper, a metric grid for a grid mapper) or empty when there is none.
   virtual cv::Mat image() const { return {}; }
@@ -58,6 +63,7 @@ class UniformScoreField final : public ScoreField {
   void score_with_gradient(const Point2* points, std::size_t count, double* scores,
                            Point2* gradients) const override;
   bool is_observed(Point2) const override { return true; }
+  void observed(const Point2*, std::size_t count, unsigned char* flags) const override;
   std::string describe() const override;
 
  private:

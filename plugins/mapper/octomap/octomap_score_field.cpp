@@ -5,7 +5,19 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cpu_features.h"
+
 namespace saferpath::octomap_memory {
+namespace {
+
+// std::lround(c) for c > -0.5 (the callers' range), without the library call: the integer part
+// and the fraction are exact in double, so the comparison decides as lround does (halves up).
+int nearest_index(double c) {
+  const int whole = static_cast<int>(c);  // toward zero: 0 for c in (-0.5, 0)
+  return whole + (c - whole >= 0.5 ? 1 : 0);
+}
+
+}  // namespace
 
 OctomapScoreField::OctomapScoreField(std::shared_ptr<const ScoreField> current, Pose2 capture, MetricGrid grid,
                                      UnobservedPolicy unobserved, std::string description, InViewFusion in_view)
@@ -21,6 +33,28 @@ OctomapScoreField::OctomapScoreField(std::shared_ptr<const ScoreField> current, 
   if (grid_.score.type() != CV_32FC1 || grid_.known.type() != CV_8UC1 || grid_.score.size() != grid_.known.size() ||
       grid_.score.empty() || !(grid_.resolution > 0))
     throw std::invalid_argument("octomap field: malformed memory grid");
+  known_.assign(static_cast<std::size_t>(grid_.known.rows) * grid_.score.step1() + 1, 0.0f);
+  for (int r = 0; r < grid_.known.rows; ++r) {
+    const unsigned char* row = grid_.known.ptr<unsigned char>(r);
+    float* out = known_.data() + static_cast<std::size_t>(r) * grid_.score.step1();
+    for (int c = 0; c < grid_.known.cols; ++c) out[c] = row[c] != 0 ? 1.0f : 0.0f;
+  }
+  FusedLookUp& L = look_up_;
+  L.score = grid_.score.ptr<float>(0);
+  L.known = known_.data();
+  L.stride = grid_.score.step1();
+  L.cols = grid_.score.cols;
+  L.rows = grid_.score.rows;
+  L.capture_x = capture_.x;
+  L.capture_y = capture_.y;
+  L.cos = cos_;
+  L.sin = sin_;
+  L.origin_x = grid_.origin.x;
+  L.origin_y = grid_.origin.y;
+  L.resolution = grid_.resolution;
+  L.in_view_max = in_view_ == InViewFusion::kMax;
+  L.unobserved_current = unobserved_.kind == UnobservedPolicy::Kind::kCurrent;
+  L.unobserved_value = unobserved_.value;
 }
 
 bool OctomapScoreField::memory_score(Point2 p, double& score, Point2* gradient) const {
@@ -29,8 +63,7 @@ bool OctomapScoreField::memory_score(Point2 p, double& score, Point2* gradient) 
   const double u = (qx - grid_.origin.x) / grid_.resolution, v = (qy - grid_.origin.y) / grid_.resolution;
   const int cols = grid_.score.cols, rows = grid_.score.rows;
   if (!(u > -0.5 && u < cols - 0.5 && v > -0.5 && v < rows - 0.5)) return false;  // also NaN
-  if (grid_.known.at<unsigned char>(static_cast<int>(std::lround(v)), static_cast<int>(std::lround(u))) == 0)
-    return false;
+  if (grid_.known.ptr<unsigned char>(nearest_index(v))[nearest_index(u)] == 0) return false;
   // Bilinear over the cell centres, constant over the outer half cell (zero derivative there).
   const double uc = std::clamp(u, 0.0, cols - 1.0), vc = std::clamp(v, 0.0, rows - 1.0);
   const int i0 = std::min(static_cast<int>(uc), std::max(cols - 2, 0)), j0 = std::min(static_cast<int>(vc), std::max(rows - 2, 0));
@@ -50,7 +83,8 @@ bool OctomapScoreField::memory_score(Point2 p, double& score, Point2* gradient) 
   return true;
 }
 
-double OctomapScoreField::fuse(Point2 p, double current, Point2 current_gradient, Point2* gradient) const {
+double OctomapScoreField::fuse(Point2 p, double current, bool in_view, Point2 current_gradient,
+                               Point2* gradient) const {
   if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
     if (gradient) *gradient = {0.0, 0.0};
     return 1.0;
@@ -58,7 +92,7 @@ double OctomapScoreField::fuse(Point2 p, double current, Point2 current_gradient
   double remembered = 0.0;
   Point2 remembered_gradient{0.0, 0.0};
   const bool known = memory_score(p, remembered, gradient ? &remembered_gradient : nullptr);
-  if (current_->is_observed(p)) {
+  if (in_view) {
     if (known && in_view_ == InViewFusion::kMax && remembered > current) {
       if (gradient) *gradient = remembered_gradient;
       return remembered;
@@ -78,20 +112,54 @@ double OctomapScoreField::fuse(Point2 p, double current, Point2 current_gradient
   return unobserved_.value;
 }
 
+// The current field's batch look-ups (score and visibility), then the fusion per point, in
+// blocks so that the visibility flags stay on the stack.
+constexpr std::size_t kBlock = 256;
+
 void OctomapScoreField::score(const Point2* points, std::size_t count, double* scores) const {
+  static_assert(sizeof(Point2) == 2 * sizeof(double), "Point2 is read as interleaved doubles");
   current_->score(points, count, scores);  // the batch look-up of the current field, in place
-  for (std::size_t i = 0; i < count; ++i) scores[i] = fuse(points[i], scores[i], {}, nullptr);
+  unsigned char flags[kBlock];
+  double in_view[kBlock];
+  for (std::size_t i = 0; i < count; i += kBlock) {
+    const std::size_t n = std::min(kBlock, count - i);
+    current_->observed(points + i, n, flags);
+    for (std::size_t j = 0; j < n; ++j) in_view[j] = flags[j] != 0 ? 1.0 : 0.0;
+    const double* xy = &points[i].x;
+    double* out = scores + i;  // fused in place: each lane reads its current score before writing
+    std::size_t done = 0;
+#if defined(__x86_64__) || defined(__i386__)
+    if (simd::cpu_has_avx512f()) done = fuse_avx512(look_up_, xy, n, out, in_view, out);
+    if (simd::cpu_has_avx2()) done += fuse_avx2(look_up_, xy + 2 * done, n - done, out + done, in_view + done, out + done);
+#endif
+    fuse_portable(look_up_, xy + 2 * done, n - done, out + done, in_view + done, out + done);
+  }
 }
 
 void OctomapScoreField::score_with_gradient(const Point2* points, std::size_t count, double* scores,
                                             Point2* gradients) const {
   current_->score_with_gradient(points, count, scores, gradients);
-  for (std::size_t i = 0; i < count; ++i) scores[i] = fuse(points[i], scores[i], gradients[i], &gradients[i]);
+  unsigned char in_view[kBlock];
+  for (std::size_t i = 0; i < count; i += kBlock) {
+    const std::size_t n = std::min(kBlock, count - i);
+    current_->observed(points + i, n, in_view);
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::size_t k = i + j;
+      scores[k] = fuse(points[k], scores[k], in_view[j] != 0, gradients[k], &gradients[k]);
+    }
+  }
 }
 
 bool OctomapScoreField::is_observed(Point2 p) const {
   double unused = 0.0;
   return current_->is_observed(p) || memory_score(p, unused, nullptr);
+}
+
+void OctomapScoreField::observed(const Point2* points, std::size_t count, unsigned char* flags) const {
+  current_->observed(points, count, flags);
+  double unused = 0.0;
+  for (std::size_t i = 0; i < count; ++i)
+    if (flags[i] == 0) flags[i] = memory_score(points[i], unused, nullptr) ? 1 : 0;
 }
 
 }  // namespace saferpath::octomap_memory

@@ -4,7 +4,9 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "fused_lookup.h"
 #include "occupancy_memory.h"
 #include "saferpath/score_field.h"
 
@@ -43,6 +45,7 @@ class OctomapScoreField final : public ScoreField {
                            Point2* gradients) const override;
   // Observed by the current frame or known to the memory.
   bool is_observed(Point2 point) const override;
+  void observed(const Point2* points, std::size_t count, unsigned char* flags) const override;
   // The current frame's picture (the frame figures show what the camera sees).
   cv::Mat image() const override { return current_->image(); }
   std::string describe() const override { return description_; }
@@ -51,15 +54,19 @@ class OctomapScoreField final : public ScoreField {
   // the memory knows p. For tests and the overlays.
   bool memory_score(Point2 point, double& score, Point2* gradient) const;
   const MetricGrid& grid() const { return grid_; }
+  // What the batch fusion of score() reads (for tests of fused_lookup.h).
+  const FusedLookUp& look_up() const { return look_up_; }
 
   using ScoreField::score;
 
  private:
-  // Fuses one point given the current field's score and gradient.
-  double fuse(Point2 point, double current, Point2 current_gradient, Point2* gradient) const;
+  // Fuses one point given the current field's score, visibility and gradient.
+  double fuse(Point2 point, double current, bool in_view, Point2 current_gradient, Point2* gradient) const;
 
   std::shared_ptr<const ScoreField> current_;
   Pose2 capture_;
+  std::vector<float> known_;  // grid_.known as 0/1 floats, one float of padding (FusedLookUp)
+  FusedLookUp look_up_;       // what the batch fusion reads
   double cos_, sin_;
   MetricGrid grid_;
   UnobservedPolicy unobserved_;

@@ -9,4 +9,8 @@ void score_portable(const ScoreLookUp& look_up, const double* xy, std::size_t co
   score_lanes<simd::OneLane>(look_up, xy, count, scores);
 }
 
+void observed_portable(const ScoreLookUp& look_up, const double* xy, std::size_t count, double* flags) {
+  observed_lanes<simd::OneLane>(look_up, xy, count, flags);
+}
+
 }  // namespace saferpath::tsm

@@ -36,4 +36,11 @@ void score_portable(const ScoreLookUp& look_up, const double* xy, std::size_t co
 std::size_t score_avx2(const ScoreLookUp& look_up, const double* xy, std::size_t count, double* scores);
 std::size_t score_avx512(const ScoreLookUp& look_up, const double* xy, std::size_t count, double* scores);
 
+// Visibility (1.0 / 0.0) of `count` ground points, the batch TsmScoreField::is_observed();
+// the same split into a portable version (all points) and vectorised ones (the first
+// count - count % lanes; they return how many).
+void observed_portable(const ScoreLookUp& look_up, const double* xy, std::size_t count, double* flags);
+std::size_t observed_avx2(const ScoreLookUp& look_up, const double* xy, std::size_t count, double* flags);
+std::size_t observed_avx512(const ScoreLookUp& look_up, const double* xy, std::size_t count, double* flags);
+
 }  // namespace saferpath::tsm

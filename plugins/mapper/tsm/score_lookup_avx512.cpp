@@ -9,4 +9,8 @@ std::size_t score_avx512(const ScoreLookUp& look_up, const double* xy, std::size
   return score_lanes<simd::Avx512Lanes>(look_up, xy, count, scores);
 }
 
+std::size_t observed_avx512(const ScoreLookUp& look_up, const double* xy, std::size_t count, double* flags) {
+  return observed_lanes<simd::Avx512Lanes>(look_up, xy, count, flags);
+}
+
 }  // namespace saferpath::tsm

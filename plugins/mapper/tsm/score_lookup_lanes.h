@@ -106,5 +106,50 @@ std::size_t score_lanes(const ScoreLookUp& in, const double* xy, std::size_t cou
   return done;
 }
 
+// Visibility of points [0, count - count % V::kLanes) as 1.0 / 0.0 (TsmScoreField::is_observed:
+// finite, in front of the camera, inside its field of view and inside the image, through the
+// same projection as score_lanes but of the point itself, not its near-floor stand-in); returns
+// how many points that is.
+template <class V>
+std::size_t observed_lanes(const ScoreLookUp& in, const double* xy, std::size_t count, double* flags) {
+  using D = typename V::D;
+  using M = typename V::M;
+  constexpr std::size_t L = V::kLanes;
+  const D a0 = V::set(in.a[0]), a1 = V::set(in.a[1]), a2 = V::set(in.a[2]);
+  const D a3 = V::set(in.a[3]), a4 = V::set(in.a[4]), a5 = V::set(in.a[5]);
+  const D a6 = V::set(in.a[6]), a7 = V::set(in.a[7]), a8 = V::set(in.a[8]);
+  const D k1 = V::set(in.k1), k2 = V::set(in.k2), k3 = V::set(in.k3), p1 = V::set(in.p1), p2 = V::set(in.p2);
+  const D fx = V::set(in.fx), fy = V::set(in.fy), cx = V::set(in.cx), cy = V::set(in.cy), fov = V::set(in.fov_r2);
+  const D one = V::set(1.0), two = V::set(2.0), zero = V::set(0.0);
+  const D two_p1 = V::mul(two, p1), two_p2 = V::mul(two, p2);
+  const D min_depth = V::set(1e-6), infinity = V::set(__builtin_huge_val());
+  const D lo_edge = V::set(-0.5), u_edge = V::set(in.width - 0.5), v_edge = V::set(in.height - 0.5);
+  const std::size_t done = count - count % L;
+  for (std::size_t i = 0; i < done; i += L) {
+    D x, y;
+    V::load_points(xy + 2 * i, x, y);
+    const D X = V::add(V::add(V::mul(a0, x), V::mul(a1, y)), a2);
+    const D Y = V::add(V::add(V::mul(a3, x), V::mul(a4, y)), a5);
+    const D Z = V::add(V::add(V::mul(a6, x), V::mul(a7, y)), a8);
+    const M front = V::gt(Z, min_depth);
+    const D inv = V::div(one, V::select(front, Z, one));
+    const D xn = V::mul(X, inv), yn = V::mul(Y, inv);
+    const D r2 = V::add(V::mul(xn, xn), V::mul(yn, yn));
+    const D radial = V::add(one, V::mul(r2, V::add(k1, V::mul(r2, V::add(k2, V::mul(r2, k3))))));
+    const D xnyn2p1 = V::mul(V::mul(two_p1, xn), yn);
+    const D xnyn2p2 = V::mul(V::mul(two_p2, xn), yn);
+    const D xd = V::add(V::add(V::mul(xn, radial), xnyn2p1), V::mul(p2, V::add(r2, V::mul(V::mul(two, xn), xn))));
+    const D yd = V::add(V::add(V::mul(yn, radial), V::mul(p1, V::add(r2, V::mul(V::mul(two, yn), yn)))), xnyn2p2);
+    const D pu = V::add(V::mul(fx, xd), cx);
+    const D pv = V::add(V::mul(fy, yd), cy);
+    const M columns = V::both(V::ge(pu, lo_edge), V::lt(pu, u_edge));
+    const M rows = V::both(V::ge(pv, lo_edge), V::lt(pv, v_edge));
+    const M finite = V::both(V::lt(V::abs(x), infinity), V::lt(V::abs(y), infinity));
+    const M inside = V::both(V::both(finite, V::both(front, V::le(r2, fov))), V::both(columns, rows));
+    V::storeu(flags + i, V::select(inside, one, zero));
+  }
+  return done;
+}
+
 }  // namespace
 }  // namespace saferpath::tsm

@@ -14,7 +14,8 @@ TsmScoreField::TsmScoreField(cv::Mat score, const CameraModel& camera, const Vie
     : score_(std::move(score)),
       camera_(camera),
       policy_(policy),
-      description_(std::move(description)) {
+      description_(std::move(description)),
+      projector_(camera_) {
   if (score_.type() != CV_32FC1 || score_.empty())
     throw std::invalid_argument("tsm score field: the score image must be a non-empty CV_32FC1");
   if (score_.cols != camera_.width() || score_.rows != camera_.height())
@@ -118,9 +119,25 @@ void TsmScoreField::score_with_gradient(const Point2* points, std::size_t count,
 }
 
 bool TsmScoreField::is_observed(Point2 point) const {
-  if (!is_finite(point)) return false;
-  const GroundProjection p = camera_.project_ground_with_jacobian(point);
-  return p.in_front && p.in_field_of_view && p.in_image;
+  Pixel p;
+  if (projector_.project(point, p) != GroundProjector::Result::kInFieldOfView) return false;  // also NaN
+  return p.u >= -0.5 && p.u < look_up_.width - 0.5 && p.v >= -0.5 && p.v < look_up_.height - 0.5;  // NaN: false
+}
+
+void TsmScoreField::observed(const Point2* points, std::size_t count, unsigned char* flags) const {
+  constexpr std::size_t kBlock = 256;
+  double visible[kBlock];
+  for (std::size_t i = 0; i < count; i += kBlock) {
+    const std::size_t n = std::min(kBlock, count - i);
+    const double* xy = &points[i].x;
+    std::size_t done = 0;
+#if defined(__x86_64__) || defined(__i386__)
+    if (simd::cpu_has_avx512f()) done = observed_avx512(look_up_, xy, n, visible);
+    if (simd::cpu_has_avx2()) done += observed_avx2(look_up_, xy + 2 * done, n - done, visible + done);
+#endif
+    observed_portable(look_up_, xy + 2 * done, n - done, visible + done);
+    for (std::size_t j = 0; j < n; ++j) flags[i + j] = visible[j] != 0.0 ? 1 : 0;
+  }
 }
 
 }  // namespace saferpath::tsm

@@ -48,8 +48,13 @@ class TsmScoreField final : public ScoreField {
   // derivative (along that axis).
   void score_with_gradient(const Point2* points, std::size_t count, double* scores,
                            Point2* gradients) const override;
-  // True when the point is visible (CameraModel::is_visible) in the score image.
+  // True when the point is visible in the score image: in front of the camera, inside its field
+  // of view and inside the image (the half-pixel border included), through the same
+  // GroundProjector as the batch look-up (CameraModel::is_visible's rule).
   bool is_observed(Point2 point) const override;
+  // The same per point, without the projection's Jacobian (what the fused fields call per
+  // refiner look-up).
+  void observed(const Point2* points, std::size_t count, unsigned char* flags) const override;
   cv::Mat image() const override { return score_; }
   // What the batch look-up of score() reads (for tests and benchmarks of score_lookup.h).
   const ScoreLookUp& look_up() const { return look_up_; }
@@ -76,6 +81,7 @@ class TsmScoreField final : public ScoreField {
   ViewPolicy policy_;
   std::string description_;
   ScoreLookUp look_up_;  // the image, its size and the policy's values, as both look-ups read them
+  GroundProjector projector_;  // the camera's ground projection, for is_observed()
 };
 
 }  // namespace saferpath::tsm

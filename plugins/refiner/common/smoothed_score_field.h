@@ -26,6 +26,9 @@ class SmoothedScoreField final : public ScoreField {
   void score_with_gradient(const Point2* points, std::size_t count, double* scores,
                            Point2* gradients) const override;
   bool is_observed(Point2 point) const override { return base_.is_observed(point); }
+  void observed(const Point2* points, std::size_t count, unsigned char* flags) const override {
+    base_.observed(points, count, flags);
+  }
   cv::Mat image() const override { return base_.image(); }
   std::string describe() const override;
 

@@ -15,11 +15,13 @@ FreeSpaceCount count_free_space(const ScoreField& field, const NearField& r) {
       points.push_back({r.x_min + i * r.resolution, j * r.resolution});
     }
   std::vector<double> scores(points.size());
+  std::vector<unsigned char> observed(points.size());
   field.score(points.data(), points.size(), scores.data());
+  field.observed(points.data(), points.size(), observed.data());
   FreeSpaceCount count;
   count.sampled = points.size();
   for (std::size_t k = 0; k < points.size(); ++k) {
-    if (!(scores[k] < r.free_below) || !field.is_observed(points[k])) continue;
+    if (!(scores[k] < r.free_below) || observed[k] == 0) continue;
     (points[k].y > 0 ? count.left : count.right) += 1;
   }
   return count;
