@@ -6,6 +6,7 @@ find_package(yaml-cpp 0.7 REQUIRED)
 # Never link ${OpenCV_LIBS}: it drags in hundreds of shared objects. Link modules by name.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d imgcodecs dnn videoio)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # records, golden files, TorchScript interfaces
 
 add_library(saferpath_opencv INTERFACE)
 target_include_directories(saferpath_opencv SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
@@ -51,3 +52,18 @@ find_package(dynamicEDT3D 1.9 REQUIRED)
 add_library(saferpath_octomap INTERFACE)
 target_include_directories(saferpath_octomap SYSTEM INTERFACE ${OCTOMAP_INCLUDE_DIRS} ${DYNAMICEDT3D_INCLUDE_DIRS})
 target_link_libraries(saferpath_octomap INTERFACE ${DYNAMICEDT3D_LIBRARIES} ${OCTOMAP_LIBRARIES})
+
+# libtorch (optional): the `torch` inference back end of the learned plugins
+# (plugins/models_common/torch_session.cpp). Debian: libtorch-dev, installed by
+# scripts/install-deps. Without it the back end is not built and a config asking for it gets
+# an error naming the package. Torch's config adds -D_GLIBCXX_USE_CXX11_ABI=1 (Debian's
+# default already) to its imported target `torch`, whose headers are SYSTEM (imported).
+option(SAFERPATH_WITH_TORCH "Build the libtorch (TorchScript) inference back end when libtorch is found" ON)
+if(SAFERPATH_WITH_TORCH)
+  find_package(Torch QUIET)
+endif()
+if(SAFERPATH_WITH_TORCH AND Torch_FOUND)
+  message(STATUS "SaferPath: libtorch ${Torch_VERSION} found: the torch inference back end is built")
+else()
+  message(STATUS "SaferPath: no libtorch (libtorch-dev): the torch inference back end is not built")
+endif()

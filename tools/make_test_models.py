@@ -3,13 +3,14 @@
 
 Writes, under the output folder (default: tests/fixtures/models of this repository):
   images/           synthetic 160x120 frame_0..5.png, goal.png, depth_input.png (84x64), topomap/0..4.png
-  gnm/, vint/       model.onnx + golden.json
-  nomad/            encoder.onnx, unet.onnx, dist.onnx + golden.json
-  depth_anything_v2/ model.onnx + golden.json
-  bad/              wrong_io.onnx (input "x", output "y"), not_onnx.onnx (text)
+  gnm/, vint/       model.onnx, model.torchscript + golden.json
+  nomad/            encoder, unet, dist (.onnx and .torchscript) + golden.json
+  depth_anything_v2/ model.onnx, model.torchscript + golden.json
+  bad/              wrong_io.onnx (input "x", output "y"), not_onnx.onnx (text), no_interface.torchscript
   checks.json       versions, file sizes, every OpenCV-vs-PyTorch difference
 Every graph goes through the same export path as tools/export_onnx.py and is verified with
-cv2.dnn on random inputs and on the golden inputs; the script exits 1 if any check fails.
+cv2.dnn on random inputs and on the golden inputs, its TorchScript twin (torchscript_io: traced from the
+upstream formulation, frozen) against PyTorch eager; the script exits 1 if any check fails.
 Deterministic: fixed torch and numpy seeds. Run with Debian's /usr/bin/python3 (see tools/README.md).
 """
 
@@ -23,7 +24,7 @@ import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from saferpath_models import configs, golden, graphs, images, onnx_io, weights  # noqa: E402
+from saferpath_models import configs, golden, graphs, images, onnx_io, torchscript_io, weights  # noqa: E402
 
 SEED = 5
 FRAMES = [f"frame_{i}.png" for i in range(6)]
@@ -78,6 +79,10 @@ def verify_all(specs, folder: str, report: dict, prefix: str) -> bool:
             "opencv_output_shapes": [list(s) for s in v.cv_shapes]}
         print(f"{prefix}/{spec.file}: {report[f'{prefix}/{spec.file}']}")
         ok = ok and v.passed
+        ts = torchscript_io.export_and_verify(spec, os.path.join(folder, torchscript_io.torchscript_file(spec.file)))
+        report[f"{prefix}/{ts['file']}"] = ts
+        print(f"{prefix}/{ts['file']}: {ts}")
+        ok = ok and ts["passed"]
     return ok
 
 
@@ -178,12 +183,14 @@ def make_dav2(out: str, image_dir: str, report: dict) -> bool:
 
 
 def make_bad(out: str) -> None:
-    """A valid graph with the wrong tensor names (x -> y) and a text file named .onnx."""
+    """A valid graph with the wrong tensor names (x -> y), a text file named .onnx and a TorchScript file
+    without SaferPath's interface record."""
     folder = os.path.join(out, "bad")
     os.makedirs(folder, exist_ok=True)
     onnx_io.export(torch.nn.ReLU(), [torch.zeros(1, 3, 64, 85)], ["x"], ["y"], os.path.join(folder, "wrong_io.onnx"))
     with open(os.path.join(folder, "not_onnx.onnx"), "w") as f:
         f.write("This is a text file, not an ONNX model (fixture for the loader's error message).\n")
+    torch.jit.save(torch.jit.trace(torch.nn.ReLU(), torch.zeros(1, 3, 4, 4)), os.path.join(folder, "no_interface.torchscript"))
 
 
 def write_json(path: str, doc: dict) -> None:

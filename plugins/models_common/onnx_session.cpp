@@ -17,14 +17,6 @@ std::string read_file(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// True when `found` has the dimensions `expected` asks for (-1 accepts any size).
-bool matches(const std::vector<std::int64_t>& expected, const std::vector<std::int64_t>& found) {
-  if (expected.size() != found.size()) return false;
-  for (std::size_t i = 0; i < expected.size(); ++i)
-    if (expected[i] >= 0 && expected[i] != found[i]) return false;
-  return true;
-}
-
 // OpenCV represents a 1-D tensor [n] as a 2-D [n, 1] matrix, and may report a [1, n] tensor
 // without its leading 1: shapes are compared once the size-1 dimensions are dropped.
 std::vector<std::int64_t> without_ones(const std::vector<std::int64_t>& shape) {
@@ -34,12 +26,6 @@ std::vector<std::int64_t> without_ones(const std::vector<std::int64_t>& shape) {
   return out;
 }
 
-std::int64_t element_count(const std::vector<std::int64_t>& shape) {
-  std::int64_t n = 1;
-  for (std::int64_t d : shape) n *= d;
-  return n;
-}
-
 std::string names_of(const std::vector<TensorDecl>& tensors) {
   std::string out;
   for (const TensorDecl& t : tensors) out += (out.empty() ? "" : ", ") + t.name;
@@ -47,22 +33,6 @@ std::string names_of(const std::vector<TensorDecl>& tensors) {
 }
 
 }  // namespace
-
-std::string model_not_found_message(const std::string& path) {
-  return "model file not found: " + path + " \u2014 export it with tools/export_onnx.py (see docs/models.md)";
-}
-
-cv::Mat zero_blob(const std::vector<std::int64_t>& shape) {
-  std::vector<int> sizes(shape.begin(), shape.end());
-  if (sizes.empty()) sizes.push_back(1);
-  return cv::Mat(static_cast<int>(sizes.size()), sizes.data(), CV_32F, cv::Scalar(0));
-}
-
-std::vector<std::int64_t> shape_of(const cv::Mat& blob) {
-  std::vector<std::int64_t> out;
-  for (int i = 0; i < blob.dims; ++i) out.push_back(blob.size[i]);
-  return out;
-}
 
 OnnxSession::OnnxSession(const std::string& path, ModelSpec spec) : path_(path), spec_(std::move(spec)) {
   std::error_code ec;
@@ -109,7 +79,7 @@ void OnnxSession::check_declared(const GraphInterface& declared) {
   for (TensorDecl& want : spec_.inputs) {
     for (const TensorDecl& have : declared.inputs) {
       if (have.name != want.name) continue;
-      if (!matches(want.shape, have.shape))
+      if (!shape_matches(want.shape, have.shape))
         throw std::runtime_error(path_ + ": input " + want.name + ": expected shape " + describe(want) + "; found " +
                                  describe(have));
       for (std::int64_t d : have.shape)
@@ -133,7 +103,7 @@ void OnnxSession::dry_forward() {
     const std::vector<std::int64_t> found = shape_of(outputs_[i]);
     std::vector<std::int64_t> resolved = want.shape;
     bool ok = false;
-    if (matches(want.shape, found)) {
+    if (shape_matches(want.shape, found)) {
       ok = true;
       resolved = found;
     } else {
@@ -162,8 +132,7 @@ void OnnxSession::dry_forward() {
 
 void OnnxSession::set_input(std::size_t index, const cv::Mat& blob) {
   const TensorDecl& want = spec_.inputs.at(index);
-  if (blob.type() != CV_32F)
-    throw std::invalid_argument(path_ + ": input " + want.name + " must be CV_32F");
+  if (blob.type() != CV_32F) throw std::invalid_argument(path_ + ": input " + want.name + " must be CV_32F");
   cv::Mat b = blob;
   const std::vector<std::int64_t> have = shape_of(blob);
   if (have != want.shape) {

@@ -9,7 +9,9 @@ namespace saferpath::models {
 
 ParameterSchema WaypointGuidance::schema(const ModelDefaults& defaults) {
   ParameterSchema s;
-  s.add_path("model", "", "ONNX file of the network (tools/export_onnx.py; docs/models.md)").required();
+  s.add_path("model", "", "ONNX file of the network (tools/export_onnx.py; docs/models.md); the torch back end "
+                          "reads its TorchScript twin beside it").required();
+  add_backend_parameters(s, "opencv");
   add_input_parameters(s, defaults);
   add_topomap_parameters(s);
   add_metric_parameters(s);
@@ -29,7 +31,7 @@ WaypointGuidance::WaypointGuidance(const Parameters& p, const PluginContext& con
   const cv::Size size = input_size(p);
   network_ = std::make_unique<WaypointNetwork>(p.get_path("model"), size,
                                                static_cast<std::size_t>(p.get_int("context_size")),
-                                               static_cast<std::size_t>(p.get_int("waypoints")));
+                                               static_cast<std::size_t>(p.get_int("waypoints")), backend_options(p));
   const std::string folder = topomap_folder(p, context.mission);
   if (folder.empty())
     p.fail("topomap", "is required: name a topomap folder, or run in an experiment whose `topomap:` section "

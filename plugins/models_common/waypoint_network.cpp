@@ -17,13 +17,14 @@ ModelSpec waypoint_spec(cv::Size image, std::size_t context, std::size_t waypoin
 
 }  // namespace
 
-WaypointNetwork::WaypointNetwork(const std::string& path, cv::Size image, std::size_t context, std::size_t waypoints)
-    : session_(path, waypoint_spec(image, context, waypoints)), waypoints_(waypoints) {}
+WaypointNetwork::WaypointNetwork(const std::string& path, cv::Size image, std::size_t context, std::size_t waypoints,
+                                 const BackendOptions& backend)
+    : session_(open_session(path, waypoint_spec(image, context, waypoints), backend)), waypoints_(waypoints) {}
 
 WaypointNetwork::Prediction WaypointNetwork::predict(const cv::Mat& observation, const cv::Mat& goal) {
-  session_.set_input(0, observation);
-  session_.set_input(1, stack_planes({goal}));
-  const std::vector<cv::Mat>& out = session_.forward();
+  session_->set_input(0, observation);
+  session_->set_input(1, stack_planes({goal}));
+  const std::vector<cv::Mat>& out = session_->forward();
   Prediction p;
   p.distance = static_cast<double>(out[0].ptr<float>()[0]);
   const float* a = out[1].ptr<float>();

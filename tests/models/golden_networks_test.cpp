@@ -1,10 +1,11 @@
 // Each network's golden outputs (PyTorch, tests/fixtures/models) reproduced from the raw PNGs
-// through our preprocessing and OpenCV DNN: GNM, ViNT, NoMaD (encoder both masks, distance
-// head, U-Net, a whole DDPM run with the golden noise) and Depth-Anything-V2.
-#include <gtest/gtest.h>
-
+// through our preprocessing on both inference back ends (OpenCV DNN on the ONNX graph, libtorch
+// on its TorchScript twin): GNM, ViNT, NoMaD (encoder both masks, distance head, U-Net, a whole
+// DDPM run with the golden noise) and Depth-Anything-V2.
 #include <algorithm>
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "action_decoding.h"
 #include "depth_anything_network.h"
@@ -37,26 +38,39 @@ cv::Mat context_stack(const nlohmann::json& frames, cv::Size size, const std::st
   return models::stack_planes(planes);
 }
 
-// A golden model: its root folder (fixtures or the shipped sim-trained models) and name.
+// A golden model: its root folder (fixtures or the shipped sim-trained models), name and the
+// back end that runs it.
 struct GoldenModel {
   const char* set;  // "fixture" or "sim"
   const char* name;
+  models::Backend backend = models::Backend::kOpenCv;
   std::string root() const { return std::string(set) == "sim" ? test::sim_model_root() : test::fixture_root(); }
+  models::BackendOptions options() const { return {backend, 1}; }
 };
 
 std::string golden_name(const ::testing::TestParamInfo<GoldenModel>& info) {
-  return std::string(info.param.set) + "_" + info.param.name;
+  return std::string(info.param.set) + "_" + info.param.name +
+         (info.param.backend == models::Backend::kTorch ? "_torch" : "_opencv");
 }
+
+// True for the torch back end in a build without libtorch: its cases are skipped there (the
+// opencv ones still run).
+bool not_built(models::Backend backend) {
+  return backend == models::Backend::kTorch && !models::torch_backend_available();
+}
+
+constexpr models::Backend kTorch = models::Backend::kTorch;
 
 class WaypointGolden : public ::testing::TestWithParam<GoldenModel> {};
 
 TEST_P(WaypointGolden, DistanceAndRawActionsMatch) {
+  if (not_built(GetParam().backend)) GTEST_SKIP() << "this build has no libtorch back end";
   const std::string root = GetParam().root();
   const nlohmann::json g = test::golden_in(root, GetParam().name);
   const cv::Size size(g["model"]["image_size"][0], g["model"]["image_size"][1]);
   const std::size_t context = g["model"]["context_size"], steps = g["model"]["len_traj_pred"];
   const double tolerance = g["tolerance"];
-  models::WaypointNetwork net(root + GetParam().name + "/model.onnx", size, context, steps);
+  models::WaypointNetwork net(root + GetParam().name + "/model.onnx", size, context, steps, GetParam().options());
   const cv::Mat goal = models::image_planes(test::rgb_in(root, g["inputs"]["goal"]), size, models::Resize::kArea);
   const models::WaypointNetwork::Prediction p = net.predict(context_stack(g["inputs"]["frames"], size, root), goal);
   EXPECT_NEAR(p.distance, g["dist"].get<double>(), tolerance);
@@ -74,16 +88,15 @@ TEST_P(WaypointGolden, DistanceAndRawActionsMatch) {
 
 INSTANTIATE_TEST_SUITE_P(Models, WaypointGolden,
                          ::testing::Values(GoldenModel{"fixture", "gnm"}, GoldenModel{"fixture", "vint"},
-                                           GoldenModel{"sim", "gnm"}),
+                                           GoldenModel{"sim", "gnm"}, GoldenModel{"fixture", "gnm", kTorch},
+                                           GoldenModel{"fixture", "vint", kTorch}, GoldenModel{"sim", "gnm", kTorch}),
                          golden_name);
 
 // The step noise of the golden run, t = 9 ... 1 in order.
 class GoldenNoise final : public nomad::GaussianSource {
  public:
   explicit GoldenNoise(const nlohmann::json& z) : z_(z) {}
-  void fill(std::vector<float>& out) override {
-    out = flat(z_.at(next_++));
-  }
+  void fill(std::vector<float>& out) override { out = flat(z_.at(next_++)); }
   std::size_t used() const { return next_; }
 
  private:
@@ -94,6 +107,7 @@ class GoldenNoise final : public nomad::GaussianSource {
 class NomadGolden : public ::testing::TestWithParam<GoldenModel> {};
 
 TEST_P(NomadGolden, EncoderDistanceUnetAndAWholeDdpmRunMatch) {
+  if (not_built(GetParam().backend)) GTEST_SKIP() << "this build has no libtorch back end";
   const std::string root = GetParam().root();
   const nlohmann::json g = test::golden_in(root, GetParam().name);
   const nlohmann::json& m = g["model"];
@@ -102,15 +116,17 @@ TEST_P(NomadGolden, EncoderDistanceUnetAndAWholeDdpmRunMatch) {
   shape.context = m["context_size"];
   shape.waypoints = m["len_traj_pred"];
   shape.samples = m["num_samples"];
-  nomad::NomadModel model(root + GetParam().name, shape, m["num_diffusion_iters"]);
+  nomad::NomadModel model(root + GetParam().name, shape, m["num_diffusion_iters"], GetParam().options());
   EXPECT_EQ(model.condition_size(), m["encoding_size"].get<std::size_t>());
   const nlohmann::json& tol = g["tolerance"];
 
   const cv::Mat stack = context_stack(g["inputs"]["frames"], shape.image, root);
-  const cv::Mat goal = models::image_planes(test::rgb_in(root, g["inputs"]["goal"]), shape.image, models::Resize::kArea);
+  const cv::Mat goal =
+      models::image_planes(test::rgb_in(root, g["inputs"]["goal"]), shape.image, models::Resize::kArea);
   const std::vector<float> cond = model.encode(stack, goal);
   EXPECT_LE(max_abs_difference(cond, flat(g["obsgoal_cond_mask0"])), tol["encoder"].get<double>());
-  EXPECT_LE(max_abs_difference(model.encode(stack, cv::Mat()), flat(g["obsgoal_cond_mask1"])), tol["encoder"].get<double>());
+  EXPECT_LE(max_abs_difference(model.encode(stack, cv::Mat()), flat(g["obsgoal_cond_mask1"])),
+            tol["encoder"].get<double>());
   EXPECT_NEAR(model.distance(cond), g["dist_mask0"].get<double>(), tol["dist"].get<double>());
 
   const nlohmann::json& u = g["unet_check"];
@@ -136,11 +152,17 @@ TEST_P(NomadGolden, EncoderDistanceUnetAndAWholeDdpmRunMatch) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, NomadGolden,
-                         ::testing::Values(GoldenModel{"fixture", "nomad"}, GoldenModel{"sim", "nomad"}), golden_name);
+                         ::testing::Values(GoldenModel{"fixture", "nomad"}, GoldenModel{"sim", "nomad"},
+                                           GoldenModel{"fixture", "nomad", kTorch},
+                                           GoldenModel{"sim", "nomad", kTorch}),
+                         golden_name);
 
-TEST(DepthAnythingGolden, RawAndNormalisedDepthMatch) {
+class DepthAnythingGolden : public ::testing::TestWithParam<models::Backend> {};
+
+TEST_P(DepthAnythingGolden, RawAndNormalisedDepthMatch) {
+  if (not_built(GetParam())) GTEST_SKIP() << "this build has no libtorch back end";
   const nlohmann::json g = golden("depth_anything_v2");
-  depth::DepthAnythingNetwork net(test::model_fixture("depth_anything_v2/model.onnx"));
+  depth::DepthAnythingNetwork net(test::model_fixture("depth_anything_v2/model.onnx"), {GetParam(), 1});
   EXPECT_EQ(net.input_size(), cv::Size(g["network_input_hw"][1], g["network_input_hw"][0]));
   const cv::Mat rgb = test::fixture_rgb(g["inputs"]["image"]);
   ASSERT_EQ(rgb.size(), cv::Size(84, 64));
@@ -157,6 +179,11 @@ TEST(DepthAnythingGolden, RawAndNormalisedDepthMatch) {
   EXPECT_FLOAT_EQ(static_cast<float>(lo), 0.0f);
   EXPECT_FLOAT_EQ(static_cast<float>(hi), 1.0f);
 }
+
+INSTANTIATE_TEST_SUITE_P(Models, DepthAnythingGolden, ::testing::Values(models::Backend::kOpenCv, kTorch),
+                         [](const ::testing::TestParamInfo<models::Backend>& info) {
+                           return info.param == kTorch ? std::string("torch") : std::string("opencv");
+                         });
 
 }  // namespace
 }  // namespace saferpath

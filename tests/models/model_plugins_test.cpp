@@ -1,25 +1,26 @@
 // The gnm, vint, nomad and depth_anything_v2 plugins through the registry, from raw PNG frames
 // to metric robot-frame waypoints / depth, against the fixtures' golden outputs; and every
 // load error with its message.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "../support/plugin_factory.h"
 #include "action_decoding.h"
 #include "image_tensor.h"
 #include "model_fixtures.h"
 #include "nomad_model.h"
-#include "waypoint_network.h"
 #include "saferpath/depth_estimator.h"
 #include "saferpath/guidance_source.h"
 #include "saferpath/plugin_registry.h"
 #include "saferpath/random.h"
+#include "waypoint_network.h"
 
 namespace saferpath {
 namespace {
@@ -104,35 +105,39 @@ class WaypointPlugins : public ModelPlugins, public ::testing::WithParamInterfac
 TEST_P(WaypointPlugins, GoldenWaypointsBecomeAMetricRobotFrameTrajectory) {
   const nlohmann::json g = test::golden(GetParam());
   const double tol = g["tolerance"];
-  for (const char* heading : {"model", "geometry"}) {
-    auto source = make<GuidanceSource>(std::string("{plugin: ") + GetParam() + ", model: " +
-                                       model_fixture(std::string(GetParam()) + "/model.onnx") + ", topomap: " +
-                                       goal_map_.string() + ", metric_scale: 0.4, nominal_speed: 0.2, heading: " +
-                                       heading + "}");
-    const Guidance out = run(*source, g["inputs"]["frames"]);
-    ASSERT_EQ(out.status, Guidance::Status::kOk) << out.message;
-    const Trajectory& t = out.trajectory;
-    ASSERT_EQ(t.size(), 6u);  // the origin and 5 waypoints
-    EXPECT_EQ(t.frame, Frame::kRobot);
-    EXPECT_DOUBLE_EQ(t.dt, 0.4 / 0.2);
-    EXPECT_DOUBLE_EQ(t.capture_pose.theta, 0.4);
-    EXPECT_EQ(t.poses[0].x, 0.0);
-    EXPECT_EQ(t.poses[0].y, 0.0);
-    for (std::size_t k = 0; k < 5; ++k) {
-      const auto& w = g["waypoints"][k];
-      EXPECT_NEAR(t.poses[k + 1].x, 0.4 * w[0].get<double>(), 0.4 * tol);
-      EXPECT_NEAR(t.poses[k + 1].y, 0.4 * w[1].get<double>(), 0.4 * tol);
-      if (std::string(heading) == "model") {
-        EXPECT_NEAR(t.poses[k + 1].theta, std::atan2(w[3].get<double>(), w[2].get<double>()), 1e-3);
+  std::vector<std::string> backends{"opencv"};
+  if (models::torch_backend_available()) backends.push_back("torch");
+  for (const std::string& backend : backends)
+    for (const char* heading : {"model", "geometry"}) {
+      SCOPED_TRACE(backend);
+      auto source = make<GuidanceSource>(
+          std::string("{plugin: ") + GetParam() + ", model: " + model_fixture(std::string(GetParam()) + "/model.onnx") +
+          ", topomap: " + goal_map_.string() + ", metric_scale: 0.4, nominal_speed: 0.2, heading: " + heading +
+          ", backend: " + backend + "}");
+      const Guidance out = run(*source, g["inputs"]["frames"]);
+      ASSERT_EQ(out.status, Guidance::Status::kOk) << out.message;
+      const Trajectory& t = out.trajectory;
+      ASSERT_EQ(t.size(), 6u);  // the origin and 5 waypoints
+      EXPECT_EQ(t.frame, Frame::kRobot);
+      EXPECT_DOUBLE_EQ(t.dt, 0.4 / 0.2);
+      EXPECT_DOUBLE_EQ(t.capture_pose.theta, 0.4);
+      EXPECT_EQ(t.poses[0].x, 0.0);
+      EXPECT_EQ(t.poses[0].y, 0.0);
+      for (std::size_t k = 0; k < 5; ++k) {
+        const auto& w = g["waypoints"][k];
+        EXPECT_NEAR(t.poses[k + 1].x, 0.4 * w[0].get<double>(), 0.4 * tol);
+        EXPECT_NEAR(t.poses[k + 1].y, 0.4 * w[1].get<double>(), 0.4 * tol);
+        if (std::string(heading) == "model") {
+          EXPECT_NEAR(t.poses[k + 1].theta, std::atan2(w[3].get<double>(), w[2].get<double>()), 1e-3);
+        }
       }
+      if (std::string(heading) == "geometry") {
+        EXPECT_NEAR(t.poses[1].theta, std::atan2(t.poses[2].y - t.poses[1].y, t.poses[2].x - t.poses[1].x), 1e-12);
+      }
+      EXPECT_TRUE(out.goal_reached);  // the one node is the goal
+      EXPECT_NE(out.message.find("closest node 0 of 0"), std::string::npos) << out.message;
+      EXPECT_TRUE(out.samples.empty());
     }
-    if (std::string(heading) == "geometry") {
-      EXPECT_NEAR(t.poses[1].theta, std::atan2(t.poses[2].y - t.poses[1].y, t.poses[2].x - t.poses[1].x), 1e-12);
-    }
-    EXPECT_TRUE(out.goal_reached);  // the one node is the goal
-    EXPECT_NE(out.message.find("closest node 0 of 0"), std::string::npos) << out.message;
-    EXPECT_TRUE(out.samples.empty());
-  }
 }
 
 TEST_P(WaypointPlugins, OnTheFixtureTopomapTheSubgoalsPredictionIsReturnedAndResetForgets) {
@@ -167,8 +172,8 @@ INSTANTIATE_TEST_SUITE_P(Models, WaypointPlugins, ::testing::Values("gnm", "vint
 
 TEST_F(ModelPlugins, NomadSamplesAreTheSeededDdpmRunInMetres) {
   const nlohmann::json g = test::golden("nomad");
-  const std::string yaml = "{plugin: nomad, model_dir: " + model_fixture("nomad") + ", topomap: " +
-                           goal_map_.string() + ", metric_scale: 0.5, nominal_speed: 0.25}";
+  const std::string yaml = "{plugin: nomad, model_dir: " + model_fixture("nomad") + ", topomap: " + goal_map_.string() +
+                           ", metric_scale: 0.5, nominal_speed: 0.25}";
   auto source = make<GuidanceSource>(yaml, 9);
   const Guidance out = run(*source, g["inputs"]["frames"]);
   ASSERT_EQ(out.status, Guidance::Status::kOk) << out.message;
@@ -224,8 +229,8 @@ TEST_F(ModelPlugins, NomadExploresWithTheGoalMaskedAndAsksForTheSafestSample) {
 TEST_F(ModelPlugins, DepthAnythingGivesTheGoldenNormalisedDepthAtTheFrameSize) {
   const nlohmann::json g = test::golden("depth_anything_v2");
   robot_.camera = CameraModel({60.0, 60.0, 41.5, 31.5, {}, 84, 64}, {0.5, 0.0, 0.0, 0.0});
-  auto depth = make<DepthEstimator>("{plugin: depth_anything_v2, model: " +
-                                    model_fixture("depth_anything_v2/model.onnx") + ", input_size: 56}");
+  auto depth = make<DepthEstimator>(
+      "{plugin: depth_anything_v2, model: " + model_fixture("depth_anything_v2/model.onnx") + ", input_size: 56}");
   const cv::Mat d = depth->estimate(frame("images/depth_input.png", 0));
   ASSERT_EQ(d.size(), cv::Size(84, 64));
   ASSERT_EQ(d.type(), CV_32FC1);
@@ -252,13 +257,15 @@ TEST_F(ModelPlugins, DepthAnythingGivesTheGoldenNormalisedDepthAtTheFrameSize) {
 
 TEST_F(ModelPlugins, MissingModelFilesNameThePathAndTheExportTool) {
   const std::string missing = (goal_map_ / "absent" / "model.onnx").string();
-  const std::string e = error_of<GuidanceSource>("{plugin: gnm, model: " + missing + ", topomap: " + goal_map_.string() + "}");
-  EXPECT_NE(e.find("model file not found: " + missing +
-                   " \u2014 export it with tools/export_onnx.py (see docs/models.md)"),
-            std::string::npos)
+  const std::string e =
+      error_of<GuidanceSource>("{plugin: gnm, model: " + missing + ", topomap: " + goal_map_.string() + "}");
+  EXPECT_NE(
+      e.find("model file not found: " + missing + " \u2014 export it with tools/export_onnx.py (see docs/models.md)"),
+      std::string::npos)
       << e;
   EXPECT_NE(e.find("failed to construct for 'guidance'"), std::string::npos) << e;
-  const std::string n = error_of<GuidanceSource>("{plugin: nomad, model_dir: " + goal_map_.string() + ", mode: explore}");
+  const std::string n =
+      error_of<GuidanceSource>("{plugin: nomad, model_dir: " + goal_map_.string() + ", mode: explore}");
   EXPECT_NE(n.find("model file not found: " + (goal_map_ / "encoder.onnx").string()), std::string::npos) << n;
   robot_.camera = CameraModel({60.0, 60.0, 41.5, 31.5, {}, 84, 64}, {0.5, 0.0, 0.0, 0.0});
   const std::string d = error_of<DepthEstimator>("{plugin: depth_anything_v2, model: " + missing + "}");
@@ -286,7 +293,8 @@ TEST_F(ModelPlugins, WrongNamesShapesAndNonOnnxFilesSayWhatWasExpectedAndFound) 
   EXPECT_NE(e.find(gnm + ": output action: expected shape action [1,8,4]; the network computes action [1,5,4]"),
             std::string::npos)
       << e;
-  e = error_of<GuidanceSource>("{plugin: nomad, model_dir: " + model_fixture("nomad") + ", mode: explore, num_samples: 4}");
+  e = error_of<GuidanceSource>("{plugin: nomad, model_dir: " + model_fixture("nomad") +
+                               ", mode: explore, num_samples: 4}");
   EXPECT_NE(e.find("unet.onnx: input sample: expected shape sample [4,8,2]; found sample [8,8,2]"), std::string::npos)
       << e;
   e = error_of<DepthEstimator>("{plugin: depth_anything_v2, model: " + gnm + "}");
@@ -298,10 +306,58 @@ TEST_F(ModelPlugins, WrongNamesShapesAndNonOnnxFilesSayWhatWasExpectedAndFound) 
   e = error_of<DepthEstimator>("{plugin: depth_anything_v2, model: " + model_fixture("depth_anything_v2/model.onnx") +
                                ", input_size: 56}");
   EXPECT_NE(e.find("input_size"), std::string::npos) << e;
-  EXPECT_NE(e.find("takes 70x56 images, but input_size 56 for 96x96 camera frames needs 56x56"), std::string::npos) << e;
+  EXPECT_NE(e.find("takes 70x56 images, but input_size 56 for 96x96 camera frames needs 56x56"), std::string::npos)
+      << e;
   e = error_of<DepthEstimator>("{plugin: depth_anything_v2, model: " + model_fixture("depth_anything_v2/model.onnx") +
                                ", input_size: 50}");
   EXPECT_NE(e.find("must be a multiple of 14"), std::string::npos) << e;
+}
+
+TEST_F(ModelPlugins, TorchBackEndErrorsNameTheFileTheToolAndTheInterface) {
+  if (!models::torch_backend_available()) {
+    // A build without libtorch refuses the back end at configuration time, naming the package.
+    const std::string e = error_of<GuidanceSource>("{plugin: gnm, model: " + model_fixture("gnm/model.onnx") +
+                                                   ", topomap: " + goal_map_.string() + ", backend: torch}");
+    EXPECT_NE(e.find("install libtorch-dev"), std::string::npos) << e;
+    return;
+  }
+  const std::string topomap = ", topomap: " + goal_map_.string() + ", backend: torch}";
+  // The ONNX file alone: the twin is missing.
+  const fs::path alone = goal_map_ / "onnx_only";
+  fs::create_directories(alone);
+  fs::copy_file(model_fixture("gnm/model.onnx"), alone / "model.onnx", fs::copy_options::overwrite_existing);
+  std::string e = error_of<GuidanceSource>("{plugin: gnm, model: " + (alone / "model.onnx").string() + topomap);
+  EXPECT_NE(e.find("model file not found: " + (alone / "model.torchscript").string() +
+                   " \u2014 export it with tools/export_torchscript.py"),
+            std::string::npos)
+      << e;
+  // Not TorchScript at all.
+  std::ofstream(alone / "model.torchscript") << "not a zip archive\n";
+  e = error_of<GuidanceSource>("{plugin: gnm, model: " + (alone / "model.onnx").string() + topomap);
+  EXPECT_NE(e.find((alone / "model.torchscript").string() + ": libtorch cannot load it as TorchScript"),
+            std::string::npos)
+      << e;
+  // TorchScript without the interface record.
+  fs::copy_file(model_fixture("bad/no_interface.torchscript"), alone / "model.torchscript",
+                fs::copy_options::overwrite_existing);
+  e = error_of<GuidanceSource>("{plugin: gnm, model: " + (alone / "model.onnx").string() + topomap);
+  EXPECT_NE(e.find("not a SaferPath TorchScript file (no saferpath_interface.json)"), std::string::npos) << e;
+  // Another network's interface, and other shapes: what was expected and what was found.
+  const std::string twin = models::torchscript_path(model_fixture("gnm/model.onnx"));
+  e = error_of<DepthEstimator>("{plugin: depth_anything_v2, model: " + model_fixture("gnm/model.onnx") +
+                               ", backend: torch}");
+  EXPECT_NE(e.find(twin + ": inputs: expected image [1,3,?,?]; found obs_img [1,18,64,85], goal_img [1,3,64,85]"),
+            std::string::npos)
+      << e;
+  e = error_of<GuidanceSource>("{plugin: gnm, model: " + model_fixture("gnm/model.onnx") + ", image_width: 96" +
+                               topomap);
+  EXPECT_NE(e.find(twin + ": input obs_img: expected shape obs_img [1,18,64,96]; found obs_img [1,18,64,85]"),
+            std::string::npos)
+      << e;
+  e = error_of<GuidanceSource>("{plugin: gnm, model: " + model_fixture("gnm/model.onnx") + ", waypoints: 8" + topomap);
+  EXPECT_NE(e.find(twin + ": output action: expected shape action [1,8,4]; the network computes action [1,5,4]"),
+            std::string::npos)
+      << e;
 }
 
 TEST_F(ModelPlugins, TopomapProblemsAreReported) {

@@ -1,12 +1,13 @@
 #pragma once
-// Depth-Anything-V2 through OpenCV DNN: an RGB frame to relative inverse depth in [0, 1].
+// Depth-Anything-V2 on an inference back end (OpenCV DNN or libtorch): an RGB frame to relative inverse depth in [0,
+// 1].
 
 #include <memory>
 #include <string>
 
 #include <opencv2/core/mat.hpp>
 
-#include "onnx_session.h"
+#include "inference_session.h"
 
 namespace saferpath::depth {
 
@@ -15,11 +16,11 @@ namespace saferpath::depth {
 // Thread-safety: one thread at a time.
 class DepthAnythingNetwork {
  public:
-  explicit DepthAnythingNetwork(const std::string& path);
+  explicit DepthAnythingNetwork(const std::string& path, const models::BackendOptions& backend = {});
 
   // The size the graph takes (width x height).
   cv::Size input_size() const { return input_size_; }
-  const std::string& path() const { return session_.path(); }
+  const std::string& path() const { return session_->path(); }
 
   // `rgb` (CV_8UC3, RGB) resized to input_size() with INTER_CUBIC on [0, 1] values,
   // ImageNet-normalised; the network's output resized back to the frame's size with
@@ -32,7 +33,7 @@ class DepthAnythingNetwork {
   cv::Mat infer_raw(const cv::Mat& rgb);
 
  private:
-  models::OnnxSession session_;
+  std::unique_ptr<models::InferenceSession> session_;
   cv::Size input_size_;
 };
 

@@ -27,8 +27,9 @@ class NomadGuidance final : public GuidanceSource {
     ParameterSchema s;
     s.add_path("model_dir", "",
                "Folder with the exported graphs encoder.onnx, unet.onnx and dist.onnx (tools/export_onnx.py; "
-               "docs/models.md)")
+               "docs/models.md), or their TorchScript twins (.torchscript) for the torch back end")
         .required();
+    models::add_backend_parameters(s, "opencv");
     s.add_enum("mode", "navigate", {"navigate", "explore"},
                "navigate: follow the topological map (goal mask 0); explore: goal-free (goal mask 1; a topomap is "
                "ignored)");
@@ -73,7 +74,8 @@ class NomadGuidance final : public GuidanceSource {
     shape.waypoints = static_cast<std::size_t>(p.get_int("waypoints"));
     shape.samples = static_cast<std::size_t>(p.get_int("num_samples"));
     model_ = std::make_unique<nomad::NomadModel>(p.get_path("model_dir"), shape,
-                                                  static_cast<int>(p.get_int("diffusion_steps")));
+                                                  static_cast<int>(p.get_int("diffusion_steps")),
+                                                  models::backend_options(p));
     if (!explore_) {
       topomap_ = std::make_unique<models::TopologicalMap>(folder);
       for (std::size_t i = 0; i < topomap_->size(); ++i)

@@ -9,7 +9,6 @@
 namespace saferpath::nomad {
 
 using models::ModelSpec;
-using models::OnnxSession;
 
 // epsilon(x_t, t) by the U-Net, the same conditioning for every sample.
 class NomadModel::UnetPredictor final : public NoisePredictor {
@@ -27,7 +26,8 @@ class NomadModel::UnetPredictor final : public NoisePredictor {
   std::vector<float> global_cond_;
 };
 
-NomadModel::NomadModel(const std::string& folder, const NomadShape& shape, int diffusion_steps)
+NomadModel::NomadModel(const std::string& folder, const NomadShape& shape, int diffusion_steps,
+                       const models::BackendOptions& backend)
     : shape_(shape), schedule_(diffusion_steps) {
   namespace fs = std::filesystem;
   const auto file = [&](const char* name) { return (fs::path(folder) / name).string(); };
@@ -38,17 +38,17 @@ NomadModel::NomadModel(const std::string& folder, const NomadShape& shape, int d
                     {"goal_img", {1, 3, h, w}},
                     {"goal_mask", {1}}};
   encoder.outputs = {{"obsgoal_cond", {1, -1}}};
-  encoder_ = std::make_unique<OnnxSession>(file("encoder.onnx"), encoder);
+  encoder_ = models::open_session(file("encoder.onnx"), encoder, backend);
   condition_size_ = static_cast<std::size_t>(encoder_->output_shape(0)[1]);
   const auto d = static_cast<std::int64_t>(condition_size_);
   ModelSpec unet;
   unet.inputs = {{"sample", {s, t, 2}}, {"timestep", {1}}, {"global_cond", {s, d}}};
   unet.outputs = {{"noise_pred", {s, t, 2}}};
-  unet_ = std::make_unique<OnnxSession>(file("unet.onnx"), unet);
+  unet_ = models::open_session(file("unet.onnx"), unet, backend);
   ModelSpec dist;
   dist.inputs = {{"obsgoal_cond", {1, d}}};
   dist.outputs = {{"dist", {1, 1}}};
-  dist_ = std::make_unique<OnnxSession>(file("dist.onnx"), dist);
+  dist_ = models::open_session(file("dist.onnx"), dist, backend);
   zero_goal_ = models::zero_blob({1, 3, h, w});
 }
 

@@ -12,7 +12,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "ddpm.h"
-#include "onnx_session.h"
+#include "inference_session.h"
 
 namespace saferpath::nomad {
 
@@ -29,11 +29,13 @@ struct NomadShape {
 //            -> obsgoal_cond [1, D] (D found in the file);
 //   unet:    sample [S, T, 2], timestep [1], global_cond [S, D] -> noise_pred [S, T, 2];
 //   dist:    obsgoal_cond [1, D] -> dist [1, 1].
-// Throws std::runtime_error naming the file as OnnxSession does.
+// On the torch back end, the TorchScript twins encoder.torchscript, ... with the same interfaces.
+// Throws std::runtime_error naming the file as the back end's session does.
 // Thread-safety: one thread at a time.
 class NomadModel {
  public:
-  NomadModel(const std::string& folder, const NomadShape& shape, int diffusion_steps = 10);
+  NomadModel(const std::string& folder, const NomadShape& shape, int diffusion_steps = 10,
+             const models::BackendOptions& backend = {});
 
   // The conditioning vector (D values) of the context stack `observation` ([1, 3*(c+1), H, W])
   // with the goal image planes `goal` (goal mask 0), or with the goal masked (empty `goal`:
@@ -42,7 +44,8 @@ class NomadModel {
 
   // The U-Net's noise prediction for `sample` (S x T x 2) at `timestep` with per-sample
   // conditioning `global_cond` (S x D, row-major): S x T x 2 values.
-  std::vector<float> predict_noise(const std::vector<float>& sample, int timestep, const std::vector<float>& global_cond);
+  std::vector<float> predict_noise(const std::vector<float>& sample, int timestep,
+                                   const std::vector<float>& global_cond);
 
   // Temporal distance (steps) predicted from a conditioning vector.
   double distance(const std::vector<float>& condition);
@@ -63,7 +66,7 @@ class NomadModel {
 
   NomadShape shape_;
   DdpmSchedule schedule_;
-  std::unique_ptr<models::OnnxSession> encoder_, unet_, dist_;
+  std::unique_ptr<models::InferenceSession> encoder_, unet_, dist_;
   std::size_t condition_size_ = 0;
   cv::Mat zero_goal_;
 };

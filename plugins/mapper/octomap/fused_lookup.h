@@ -19,8 +19,8 @@ struct FusedLookUp {
   int cols = 0, rows = 0;
   double capture_x = 0, capture_y = 0, cos = 1, sin = 0;  // robot frame at capture -> odometry
   double origin_x = 0, origin_y = 0, resolution = 1;      // odometry -> cell coordinates (divided, as memory_score)
-  bool in_view_max = true;           // in view: max(current, memory) where known (else current)
-  bool unobserved_current = true;    // never observed: the current score (else unobserved_value)
+  bool in_view_max = true;                                // in view: max(current, memory) where known (else current)
+  bool unobserved_current = true;                         // never observed: the current score (else unobserved_value)
   double unobserved_value = 1.0;
 };
 

@@ -1,6 +1,6 @@
 // The batch fusion with AVX2, four points at a time (saferpath_add_lane_sources).
-#include "lanes_avx2.h"
 #include "fused_lookup_lanes.h"
+#include "lanes_avx2.h"
 
 namespace saferpath::octomap_memory {
 

@@ -1,6 +1,6 @@
 // The batch fusion with AVX-512F, eight points at a time (saferpath_add_lane_sources).
-#include "lanes_avx512.h"
 #include "fused_lookup_lanes.h"
+#include "lanes_avx512.h"
 
 namespace saferpath::octomap_memory {
 

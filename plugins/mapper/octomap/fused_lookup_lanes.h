@@ -42,7 +42,8 @@ std::size_t fuse_lanes(const FusedLookUp& in, const double* xy, std::size_t coun
     const D qx = V::sub(V::add(cx, V::mul(c, x)), V::mul(s, y));
     const D qy = V::add(V::add(cy, V::mul(s, x)), V::mul(c, y));
     const D u = V::div(V::sub(qx, ox), res), v = V::div(V::sub(qy, oy), res);
-    const M inside = V::both(V::both(V::gt(u, minus_half), V::lt(u, u_edge)), V::both(V::gt(v, minus_half), V::lt(v, v_edge)));
+    const M inside =
+        V::both(V::both(V::gt(u, minus_half), V::lt(u, u_edge)), V::both(V::gt(v, minus_half), V::lt(v, v_edge)));
     // Clamped (NaN-safe) to the cell centres: the bilinear corners, and an in-range index for
     // the known flag of lanes outside the grid (masked off by `inside`).
     const D uc = V::select(V::ge(u, zero), V::select(V::le(u, u_max), u, u_max), zero);

@@ -66,7 +66,8 @@ bool OctomapScoreField::memory_score(Point2 p, double& score, Point2* gradient) 
   if (grid_.known.ptr<unsigned char>(nearest_index(v))[nearest_index(u)] == 0) return false;
   // Bilinear over the cell centres, constant over the outer half cell (zero derivative there).
   const double uc = std::clamp(u, 0.0, cols - 1.0), vc = std::clamp(v, 0.0, rows - 1.0);
-  const int i0 = std::min(static_cast<int>(uc), std::max(cols - 2, 0)), j0 = std::min(static_cast<int>(vc), std::max(rows - 2, 0));
+  const int i0 = std::min(static_cast<int>(uc), std::max(cols - 2, 0)),
+            j0 = std::min(static_cast<int>(vc), std::max(rows - 2, 0));
   const int i1 = std::min(i0 + 1, cols - 1), j1 = std::min(j0 + 1, rows - 1);
   const double fu = uc - i0, fv = vc - j0;
   const float* r0 = grid_.score.ptr<float>(j0);
@@ -78,7 +79,7 @@ bool OctomapScoreField::memory_score(Point2 p, double& score, Point2* gradient) 
     const double ds_du = clamped_u ? 0.0 : (1 - fv) * (s10 - s00) + fv * (s11 - s01);
     const double ds_dv = clamped_v ? 0.0 : (1 - fu) * (s01 - s00) + fu * (s11 - s10);
     const double gx = ds_du / grid_.resolution, gy = ds_dv / grid_.resolution;  // odometry frame
-    *gradient = {cos_ * gx + sin_ * gy, -sin_ * gx + cos_ * gy};             // R^T g: robot frame
+    *gradient = {cos_ * gx + sin_ * gy, -sin_ * gx + cos_ * gy};                // R^T g: robot frame
   }
   return true;
 }
@@ -130,7 +131,8 @@ void OctomapScoreField::score(const Point2* points, std::size_t count, double* s
     std::size_t done = 0;
 #if defined(__x86_64__) || defined(__i386__)
     if (simd::cpu_has_avx512f()) done = fuse_avx512(look_up_, xy, n, out, in_view, out);
-    if (simd::cpu_has_avx2()) done += fuse_avx2(look_up_, xy + 2 * done, n - done, out + done, in_view + done, out + done);
+    if (simd::cpu_has_avx2())
+      done += fuse_avx2(look_up_, xy + 2 * done, n - done, out + done, in_view + done, out + done);
 #endif
     fuse_portable(look_up_, xy + 2 * done, n - done, out + done, in_view + done, out + done);
   }

@@ -41,8 +41,7 @@ class OctomapScoreField final : public ScoreField {
   void score(const Point2* points, std::size_t count, double* scores) const override;
   // Exact where the fused value is one branch's: that branch's gradient (the memory's bilinear
   // gradient rotated into the robot frame); zero on constant policies.
-  void score_with_gradient(const Point2* points, std::size_t count, double* scores,
-                           Point2* gradients) const override;
+  void score_with_gradient(const Point2* points, std::size_t count, double* scores, Point2* gradients) const override;
   // Observed by the current frame or known to the memory.
   bool is_observed(Point2 point) const override;
   void observed(const Point2* points, std::size_t count, unsigned char* flags) const override;

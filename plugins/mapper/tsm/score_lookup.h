@@ -15,9 +15,9 @@ struct ScoreLookUp {
   std::size_t stride = 0;       // floats per row
   int width = 0, height = 0;
   // View policy.
-  bool below_reads = true;      // points below the image read the clamped bottom row
-  double out_value = 1.0;       // score of points without image data (beside, above, behind)
-  double below_value = 1.0;     // score of points below the image when they do not read the bottom row
+  bool below_reads = true;   // points below the image read the clamped bottom row
+  double out_value = 1.0;    // score of points without image data (beside, above, behind)
+  double below_value = 1.0;  // score of points below the image when they do not read the bottom row
   // Near-floor rule (TsmScoreField::near_floor_query): x in [behind, near_x) reads x = near_x.
   bool near_reads = false;
   double near_x = 0.0, behind = 0.0;

@@ -59,8 +59,7 @@ Point2 TsmScoreField::near_floor_query(Point2 p) const {
 }
 
 bool TsmScoreField::readable(const Pixel& p, bool in_field_of_view) const {
-  if (in_field_of_view && p.u >= -0.5 && p.u < look_up_.width - 0.5 && p.v >= -0.5 &&
-      p.v < look_up_.height - 0.5)
+  if (in_field_of_view && p.u >= -0.5 && p.u < look_up_.width - 0.5 && p.v >= -0.5 && p.v < look_up_.height - 0.5)
     return true;
   // The floor between the robot and the bottom row, also beside it: the clamped bottom row
   // (which the TSM forces traversable), as the official code's clamping reads it.
@@ -120,7 +119,7 @@ void TsmScoreField::score_with_gradient(const Point2* points, std::size_t count,
 
 bool TsmScoreField::is_observed(Point2 point) const {
   Pixel p;
-  if (projector_.project(point, p) != GroundProjector::Result::kInFieldOfView) return false;  // also NaN
+  if (projector_.project(point, p) != GroundProjector::Result::kInFieldOfView) return false;       // also NaN
   return p.u >= -0.5 && p.u < look_up_.width - 0.5 && p.v >= -0.5 && p.v < look_up_.height - 0.5;  // NaN: false
 }
 

@@ -46,8 +46,7 @@ class TsmScoreField final : public ScoreField {
   // Exact: the bilinear gradient in pixel space times the projection Jacobian d(u,v)/d(x,y).
   // Points scored by the policy, or lying on the clamped border along an axis, have zero
   // derivative (along that axis).
-  void score_with_gradient(const Point2* points, std::size_t count, double* scores,
-                           Point2* gradients) const override;
+  void score_with_gradient(const Point2* points, std::size_t count, double* scores, Point2* gradients) const override;
   // True when the point is visible in the score image: in front of the camera, inside its field
   // of view and inside the image (the half-pixel border included), through the same
   // GroundProjector as the batch look-up (CameraModel::is_visible's rule).
@@ -80,7 +79,7 @@ class TsmScoreField final : public ScoreField {
   CameraModel camera_;
   ViewPolicy policy_;
   std::string description_;
-  ScoreLookUp look_up_;  // the image, its size and the policy's values, as both look-ups read them
+  ScoreLookUp look_up_;        // the image, its size and the policy's values, as both look-ups read them
   GroundProjector projector_;  // the camera's ground projection, for is_observed()
 };
 
