@@ -1,6 +1,8 @@
-// Per-forward time of each learned-model graph through OpenCV DNN, on 1 thread and on all
-// threads (cv::setNumThreads), plus NoMaD's whole step (encoder + 10 U-Net forwards + distance
-// head) and the effect of `sample_choice: safest` on synthetic obstacle fields.
+// Per-forward time of each learned-model graph on both inference back ends in one run —
+// OpenCV DNN on the ONNX graph (cv::setNumThreads) and libtorch on its TorchScript twin
+// (torch_threads), on 1 thread and on all threads — plus NoMaD's whole step (encoder + 10 U-Net
+// forwards + distance head) on each, and the effect of `sample_choice: safest` on synthetic
+// obstacle fields. The torch rows need a build with libtorch and the .torchscript twins.
 //
 // Graphs come from $SAFERPATH_FULL_MODELS when set (full-size random-weight graphs made by
 // `tools/export_onnx.py --random-weights --full-size`, e.g. /work/models-full), laid out as
@@ -25,8 +27,8 @@
 #include "action_decoding.h"
 #include "image_tensor.h"
 #include "nomad_model.h"
+#include "inference_session.h"
 #include "onnx_graph_info.h"
-#include "onnx_session.h"
 #include "saferpath/tube.h"
 #include "../tests/plugins/analytic_fields.h"
 
@@ -56,14 +58,30 @@ int thread_count(const benchmark::State& state) {
   return state.range(0) == 0 ? cv::getNumberOfCPUs() : static_cast<int>(state.range(0));
 }
 
-void BM_Forward(benchmark::State& state, const Graph& graph) {
-  if (!fs::exists(graph.file)) {
-    state.SkipWithError(("missing " + graph.file.string()).c_str());
-    return;
+// The back end's options at the benchmark's thread count (OpenCV's threads set here); false
+// with the benchmark skipped when the back end or the file it reads is missing.
+bool prepare_backend(benchmark::State& state, models::Backend backend, const fs::path& onnx,
+                     models::BackendOptions& options) {
+  options = {backend, thread_count(state)};
+  cv::setNumThreads(backend == models::Backend::kOpenCv ? thread_count(state) : 1);
+  if (backend == models::Backend::kTorch && !models::torch_backend_available()) {
+    state.SkipWithError("this build has no libtorch back end");
+    return false;
   }
-  cv::setNumThreads(thread_count(state));
+  const fs::path file = backend == models::Backend::kTorch ? fs::path(models::torchscript_path(onnx.string())) : onnx;
+  if (!fs::exists(file)) {
+    state.SkipWithError(("missing " + file.string()).c_str());
+    return false;
+  }
+  return true;
+}
+
+void BM_Forward(benchmark::State& state, const Graph& graph, models::Backend backend) {
+  models::BackendOptions options;
+  if (!prepare_backend(state, backend, graph.file, options)) return;
   const models::ModelSpec spec = spec_of(graph.file);
-  models::OnnxSession session(graph.file.string(), spec);
+  std::unique_ptr<models::InferenceSession> opened = models::open_session(graph.file.string(), spec, options);
+  models::InferenceSession& session = *opened;
   std::mt19937 rng(1);
   std::normal_distribution<float> normal;
   for (std::size_t i = 0; i < spec.inputs.size(); ++i) {
@@ -107,14 +125,11 @@ cv::Mat noise_image(cv::Size size, int seed) {
 
 // One NoMaD action: the encoder (navigate: goal used, then the distance head; explore: goal
 // masked), then the DDPM reverse process over S samples (10 U-Net forwards).
-void BM_NomadStep(benchmark::State& state, const fs::path& folder, bool explore) {
-  if (!fs::exists(folder / "encoder.onnx")) {
-    state.SkipWithError(("missing " + folder.string() + "/encoder.onnx").c_str());
-    return;
-  }
-  cv::setNumThreads(thread_count(state));
+void BM_NomadStep(benchmark::State& state, const fs::path& folder, bool explore, models::Backend backend) {
+  models::BackendOptions options;
+  if (!prepare_backend(state, backend, folder / "unet.onnx", options)) return;
   const nomad::NomadShape shape = nomad_shape(folder);
-  nomad::NomadModel model(folder.string(), shape);
+  nomad::NomadModel model(folder.string(), shape, 10, options);
   std::vector<cv::Mat> frames;
   for (std::size_t i = 0; i <= shape.context; ++i)
     frames.push_back(models::image_planes(noise_image(shape.image, static_cast<int>(i)), shape.image, models::Resize::kArea));
@@ -216,21 +231,27 @@ int main(int argc, char** argv) {
   if (depth_files.empty()) depth_files.push_back(root / "depth_anything_v2/model.onnx");
   for (const fs::path& f : depth_files) graphs.push_back({"depth_anything_v2/" + f.stem().string(), f, {}});
 
+  const std::pair<const char*, models::Backend> backends[] = {{"opencv", models::Backend::kOpenCv},
+                                                              {"torch", models::Backend::kTorch}};
   for (const Graph& g : graphs)
-    benchmark::RegisterBenchmark(("Forward/" + g.label).c_str(), [g](benchmark::State& s) { BM_Forward(s, g); })
-        ->Arg(1)
-        ->Arg(0)  // 0 = every CPU
-        ->ArgName("threads")
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
+    for (const auto& [name, backend] : backends)
+      benchmark::RegisterBenchmark(("Forward/" + g.label + "/" + name).c_str(),
+                                   [g, backend = backend](benchmark::State& s) { BM_Forward(s, g, backend); })
+          ->Arg(1)
+          ->Arg(0)  // 0 = every CPU
+          ->ArgName("threads")
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
   for (bool explore : {false, true})
-    benchmark::RegisterBenchmark(explore ? "NomadStep/explore" : "NomadStep/navigate",
-                                 [root, explore](benchmark::State& s) { BM_NomadStep(s, root / "nomad", explore); })
-        ->Arg(1)
-        ->Arg(0)
-        ->ArgName("threads")
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
+    for (const auto& [name, backend] : backends)
+      benchmark::RegisterBenchmark(
+          (std::string(explore ? "NomadStep/explore/" : "NomadStep/navigate/") + name).c_str(),
+          [root, explore, backend = backend](benchmark::State& s) { BM_NomadStep(s, root / "nomad", explore, backend); })
+          ->Arg(1)
+          ->Arg(0)
+          ->ArgName("threads")
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
   benchmark::RegisterBenchmark("NomadSampleChoice",
                                [fixtures](benchmark::State& s) { BM_NomadSampleChoice(s, fixtures / "nomad"); })
       ->Args({200, 15, 40})

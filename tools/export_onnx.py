@@ -21,7 +21,9 @@ PyTorch-CPU and OpenCV at 1 and 2 threads.
   export_onnx.py all --random-weights --full-size --depth-size 518 --depth-size 252 --out /work/models-full
 
 Output: OUT/<model>/model.onnx (gnm, vint, depth_anything_v2; model_HxW.onnx when several depth
-sizes are asked for), OUT/nomad/{encoder,unet,dist}.onnx (encoder_bN.onnx for batch N != 1), and
+sizes are asked for), OUT/nomad/{encoder,unet,dist}.onnx (encoder_bN.onnx for batch N != 1), beside each
+graph its TorchScript twin for the libtorch back end (model.torchscript, ...: traced from the upstream
+formulation, frozen, verified against the same reference; saferpath_models/torchscript_io.py), and
 OUT/<model>/export.json (hyper-parameters, tensor shapes, verification, timings).
 """
 
@@ -35,7 +37,7 @@ import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from saferpath_models import configs, cv_check, graphs, timing, upstream, weights  # noqa: E402
+from saferpath_models import configs, cv_check, graphs, timing, torchscript_io, upstream, weights  # noqa: E402
 
 MODELS = ("gnm", "vint", "nomad", "depth_anything_v2")
 UNUSED_UPSTREAM = ("_fc.", "sa_layer.")
@@ -140,8 +142,14 @@ def run_spec(spec, folder: str, reference, args, report: dict, label: str) -> bo
         print(f"  per forward (median of {t['runs']}): PyTorch {t['pytorch_ms_1t']:.2f} ms (1 thread), "
               f"{t['pytorch_ms_2t']:.2f} ms (2 threads); OpenCV {t['opencv_ms_1t']:.2f} / {t['opencv_ms_2t']:.2f} ms"
               f"{'  [CPU was busy with other work: timings unreliable]' if busy else ''}", flush=True)
+    twin = torchscript_io.export_and_verify(spec, os.path.join(folder, torchscript_io.torchscript_file(spec.file)),
+                                            reference)
+    entry["torchscript"] = twin
+    print(f"{label}/{twin['file']}: max |libtorch - {'upstream' if not args.random_weights else 'PyTorch'}| = "
+          f"{twin['torchscript_vs_reference']:.2e} (tolerance {twin['tolerance']:.2e}) "
+          f"{'OK' if twin['passed'] else 'FAILED'}", flush=True)
     report[spec.file] = entry
-    return v.passed
+    return v.passed and twin["passed"]
 
 
 def prepare(name: str, args):

@@ -51,6 +51,9 @@ ParameterSchema pipeline_schema() {
   s.add_plugin("tracker", InterfaceKind::kTracker, "", "Turns the decided trajectory into (v, omega) each control tick");
   s.add_double("decision_timeout", 1.0, "A decision older than this is replaced by a stop").unit("s").greater_than(0);
   s.add_bool("stop_on_goal", true, "Stop once the guidance reports the goal reached");
+  s.add_bool("concurrent_mapper", false,
+             "Run the mapper on a second thread while the guidance runs (both read only the frame): the frame costs "
+             "the slower of the two instead of their sum; the mapper then also runs on frames without guidance");
   return s;
 }
 

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <sstream>
+#include <string>
 
 #include "saferpath/plugin_registry.h"
 #include "saferpath/random.h"
@@ -16,6 +18,28 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// How one stage's call went: its wall time and, if it threw, why.
+struct StageOutcome {
+  double seconds = 0.0;
+  std::string error;  // empty: it returned
+};
+
+// Calls `body`, timing it and catching what it throws (any thread).
+template <class Body>
+StageOutcome run_stage(Body&& body) {
+  StageOutcome out;
+  const auto start = Clock::now();
+  try {
+    body();
+  } catch (const std::exception& e) {
+    out.error = std::string("threw: ") + e.what();
+  } catch (...) {
+    out.error = "threw an unknown exception";
+  }
+  out.seconds = seconds_since(start);
+  return out;
 }
 
 template <class T>
@@ -55,6 +79,7 @@ Pipeline::Pipeline(const Parameters& section, RobotDescription robot, const Plug
   tracker_ = make_stage<Tracker>(section, "tracker", *robot_, m, time_limits, registry, logger, seed, names_[4]);
   decision_timeout_ = section.get_double("decision_timeout");
   stop_on_goal_ = section.get_bool("stop_on_goal");
+  concurrent_mapper_ = section.get_bool("concurrent_mapper");
   decision_ = Decision::stop("no frame processed yet");
 }
 
@@ -95,24 +120,23 @@ const FrameReport& Pipeline::on_frame(const Observation& observation) {
     has_decision_ = true;
     return r;
   };
-  // Runs one stage, timing it; returns false (after fail_frame) if it threw.
-  const auto run = [&](PipelineStage stage, auto&& body) {
-    const auto start = Clock::now();
-    bool ok = true;
-    try {
-      body();
-    } catch (const std::exception& e) {
-      fail_frame(to_string(stage), std::string("threw: ") + e.what());
-      ok = false;
-    } catch (...) {
-      fail_frame(to_string(stage), "threw an unknown exception");
-      ok = false;
-    }
-    const double s = seconds_since(start);
-    r.seconds[static_cast<std::size_t>(stage)] = s;
-    timings_.record(stage, s);
-    return ok;
+  // Records one stage's outcome; returns false (after fail_frame) if it threw.
+  const auto settle = [&](PipelineStage stage, const StageOutcome& outcome) {
+    r.seconds[static_cast<std::size_t>(stage)] = outcome.seconds;
+    timings_.record(stage, outcome.seconds);
+    if (!outcome.error.empty()) fail_frame(to_string(stage), outcome.error);
+    return outcome.error.empty();
   };
+  // Runs one stage on this thread, timing it.
+  const auto run = [&](PipelineStage stage, auto&& body) { return settle(stage, run_stage(body)); };
+
+  // The mapper of a concurrent frame starts now, on its own thread; it is joined below before
+  // this frame's field is used, or by `mapping`'s destructor on every early return.
+  std::future<StageOutcome> mapping;
+  if (concurrent_mapper_ && observation.state.is_finite())
+    mapping = std::async(std::launch::async, [this, &r, &observation] {
+      return run_stage([&] { r.field = mapper_->map(observation); });
+    });
 
   if (!observation.state.is_finite()) {
     fail_frame("observation", "non-finite robot state");
@@ -146,7 +170,9 @@ const FrameReport& Pipeline::on_frame(const Observation& observation) {
   }
 
   // 2. Score field.
-  if (!run(PipelineStage::kMapper, [&] { r.field = mapper_->map(observation); })) return finish();
+  if (mapping.valid() ? !settle(PipelineStage::kMapper, mapping.get())
+                      : !run(PipelineStage::kMapper, [&] { r.field = mapper_->map(observation); }))
+    return finish();
   if (!r.field) {
     fail_frame("mapper", "returned no score field");
     return finish();

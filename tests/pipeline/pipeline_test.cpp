@@ -2,6 +2,10 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "saferpath/config_schemas.h"
 #include "saferpath/config_validation.h"
@@ -84,6 +88,45 @@ class DiscMapper : public TraversabilityMapper {
   }
 };
 
+// Which threads the guidance and the mapper ran on, and how often the mapper ran.
+struct StageThreads {
+  std::thread::id guidance, mapper;
+  int mapper_calls = 0;
+};
+
+// The disc mapper that records its thread (or throws, with `fail`).
+class RecordingMapper : public TraversabilityMapper {
+ public:
+  RecordingMapper(StageThreads* record, bool fail) : record_(record), fail_(fail) {}
+  std::shared_ptr<const ScoreField> map(const Observation&) override {
+    record_->mapper = std::this_thread::get_id();
+    ++record_->mapper_calls;
+    if (fail_) throw std::runtime_error("depth network failed");
+    return std::make_shared<const test::DiscField>(Point2{1.2, 0.0}, 0.3, 0.5);
+  }
+
+ private:
+  StageThreads* record_;
+  bool fail_;
+};
+
+// The faulty guidance's straight line (or no guidance, with `none`), recording its thread.
+class RecordingGuidance : public GuidanceSource {
+ public:
+  RecordingGuidance(StageThreads* record, bool none) : record_(record), none_(none) {}
+  Guidance propose(const Observation&) override {
+    record_->guidance = std::this_thread::get_id();
+    Guidance g;
+    g.trajectory = Trajectory::from_points({{0, 0}, {0.5, 0.1}, {1.0, 0.3}}, 0.5, Frame::kRobot);
+    if (none_) g.status = Guidance::Status::kNoGuidance;
+    return g;
+  }
+
+ private:
+  StageThreads* record_;
+  bool none_;
+};
+
 template <class Base, class T>
 PluginInfo faulty(const std::string& name) {
   ParameterSchema s;
@@ -107,7 +150,19 @@ class PipelineTest : public ::testing::Test {
                              }});
     registry_.add(PluginInfo{TraversabilityMapper::kKind, "disc", "a disc obstacle ahead", "", ParameterSchema{},
                              [](const Parameters&, const PluginContext&) { return std::make_unique<DiscMapper>(); }});
+    ParameterSchema flag;
+    flag.add_bool("fault", false, "Throw (mapper) / give no guidance (guidance)");
+    registry_.add(PluginInfo{TraversabilityMapper::kKind, "recording", "records its thread", "", flag,
+                             [this](const Parameters& p, const PluginContext&) {
+                               return std::make_unique<RecordingMapper>(&threads_, p.get_bool("fault"));
+                             }});
+    registry_.add(PluginInfo{GuidanceSource::kKind, "recording", "records its thread", "", flag,
+                             [this](const Parameters& p, const PluginContext&) {
+                               return std::make_unique<RecordingGuidance>(&threads_, p.get_bool("fault"));
+                             }});
   }
+
+  StageThreads threads_;
 
   std::unique_ptr<Pipeline> make(const std::vector<std::string>& overrides) {
     const std::string file = std::string(SAFERPATH_SOURCE_DIR) + "/configs/pipelines/minimal.yaml";
@@ -286,6 +341,50 @@ TEST(SafestTrajectory, LowestMaximumThenFewestViolationsThenLowestIndex) {
   const Trajectory longer = Trajectory::from_points({{0, -3}, {1, -3}, {2, -3}, {3, -3}}, 0.5, Frame::kRobot);
   const Trajectory shorter = Trajectory::from_points({{0, -3}, {1, -3}}, 0.5, Frame::kRobot);
   EXPECT_EQ(safest_trajectory({longer, shorter}, field, 0.2), 1);
+}
+
+TEST_F(PipelineTest, AConcurrentMapperRunsBesideTheGuidanceWithTheSameResults) {
+  const std::vector<std::string> stages{"pipeline.guidance={plugin: recording}", "pipeline.mapper={plugin: recording}",
+                                        "pipeline.refiner=mp_sves"};
+  auto sequential = make(stages);
+  std::vector<std::string> concurrent_stages = stages;
+  concurrent_stages.push_back("pipeline.concurrent_mapper=true");
+  auto concurrent = make(concurrent_stages);
+  RobotState s;
+  for (int k = 0; k < 3; ++k) {
+    const FrameReport a = sequential->on_frame(frame(0.5 * k, s));
+    EXPECT_EQ(threads_.guidance, threads_.mapper);
+    const FrameReport& b = concurrent->on_frame(frame(0.5 * k, s));
+    EXPECT_EQ(threads_.guidance, std::this_thread::get_id());
+    EXPECT_NE(threads_.mapper, std::this_thread::get_id());  // the mapper had a thread of its own
+    ASSERT_FALSE(b.stage_failed) << b.failure;
+    EXPECT_EQ(a.decision.action, b.decision.action);
+    EXPECT_EQ(a.refinement.parameters, b.refinement.parameters);  // the same seeded search on the same field
+    ASSERT_EQ(a.decision.trajectory.size(), b.decision.trajectory.size());
+    for (std::size_t i = 0; i < a.decision.trajectory.size(); ++i) {
+      EXPECT_EQ(a.decision.trajectory.poses[i].x, b.decision.trajectory.poses[i].x);
+      EXPECT_EQ(a.decision.trajectory.poses[i].y, b.decision.trajectory.poses[i].y);
+    }
+    EXPECT_GT(b.seconds[static_cast<std::size_t>(PipelineStage::kMapper)], 0.0);
+  }
+  // A mapper that throws on its thread: a stop naming it, as on the caller's.
+  concurrent_stages[1] = "pipeline.mapper={plugin: recording, fault: true}";
+  auto failing = make(concurrent_stages);
+  const FrameReport& failed = failing->on_frame(frame(0.0, s));
+  EXPECT_TRUE(failed.stage_failed);
+  EXPECT_NE(failed.failure.find("mapper: threw: depth network failed"), std::string::npos) << failed.failure;
+  EXPECT_EQ(failed.decision.action, Decision::Action::kStop);
+  // Without guidance the frame stops; the concurrent mapper has run (and been joined) anyway.
+  concurrent_stages[0] = "pipeline.guidance={plugin: recording, fault: true}";
+  concurrent_stages[1] = "pipeline.mapper={plugin: recording}";
+  threads_.mapper_calls = 0;
+  auto idle = make(concurrent_stages);
+  EXPECT_EQ(idle->on_frame(frame(0.0, s)).decision.action, Decision::Action::kStop);
+  EXPECT_EQ(threads_.mapper_calls, 1);
+  concurrent_stages.back() = "pipeline.concurrent_mapper=false";
+  threads_.mapper_calls = 0;
+  make(concurrent_stages)->on_frame(frame(0.0, s));
+  EXPECT_EQ(threads_.mapper_calls, 0);
 }
 
 TEST_F(PipelineTest, ConstructionErrorsNameTheStage) {

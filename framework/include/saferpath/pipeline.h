@@ -50,7 +50,10 @@ struct ControlReport {
 // Composes guidance → mapper → refiner → supervisor per frame, and the tracker per control
 // tick. Keeps the latest decision in the odom frame so the tracker may run faster than the
 // camera. Any stage that throws or returns non-finite values yields a stop decision with a
-// logged reason; a decision older than `decision_timeout` is replaced by a stop.
+// logged reason; a decision older than `decision_timeout` is replaced by a stop. With
+// `concurrent_mapper`, on_frame() runs the mapper on a second thread while the guidance runs on
+// the caller's (the two stages share nothing but the observation); it joins it before it
+// returns, whatever the guidance did.
 //
 // Thread-safety: one thread at a time (on_frame and on_control must not overlap).
 class Pipeline {
@@ -97,6 +100,7 @@ class Pipeline {
   std::array<std::string, kPipelineStageCount> names_;
   double decision_timeout_ = 1.0;
   bool stop_on_goal_ = true;
+  bool concurrent_mapper_ = false;
   Decision decision_;
   double decision_time_ = 0.0;
   bool has_decision_ = false;
