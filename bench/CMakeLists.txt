@@ -52,3 +52,9 @@ saferpath_add_benchmark(bench_models
 # The `octomap` mapper: memory updates per frame, the whole plugin, fused look-ups.
 saferpath_add_benchmark(bench_octomap SOURCES octomap_bench.cpp LINK saferpath_octomap_memory
   DEPENDS saferpath_mapper_octomap saferpath_mapper_tsm saferpath_depth_sim_depth)
+
+# A whole deployed NoMaD frame (Depth-Anything-V2 + NoMaD + TSM + MP-SVES + Emergency Indicator)
+# on each inference back end, sequential and with the concurrent mapper (full-size graphs).
+saferpath_add_benchmark(bench_deployed_frame SOURCES deployed_frame_bench.cpp
+  DEPENDS saferpath_guidance_nomad saferpath_mapper_tsm saferpath_depth_depth_anything_v2 saferpath_refiner_mp_sves
+          saferpath_supervisor_emergency_indicator saferpath_tracker_mpc)

@@ -10,8 +10,6 @@
 // depth_anything_v2/*.onnx (each size found). Otherwise the committed xtiny fixtures are used.
 //   build/bench/bench_models --benchmark_min_time=2
 //   SAFERPATH_FULL_MODELS=/work/models-full build/bench/bench_models
-#include <benchmark/benchmark.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -22,15 +20,16 @@
 #include <string>
 #include <vector>
 
+#include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
 
+#include "../tests/plugins/analytic_fields.h"
 #include "action_decoding.h"
 #include "image_tensor.h"
-#include "nomad_model.h"
 #include "inference_session.h"
+#include "nomad_model.h"
 #include "onnx_graph_info.h"
 #include "saferpath/tube.h"
-#include "../tests/plugins/analytic_fields.h"
 
 namespace {
 
@@ -132,15 +131,18 @@ void BM_NomadStep(benchmark::State& state, const fs::path& folder, bool explore,
   nomad::NomadModel model(folder.string(), shape, 10, options);
   std::vector<cv::Mat> frames;
   for (std::size_t i = 0; i <= shape.context; ++i)
-    frames.push_back(models::image_planes(noise_image(shape.image, static_cast<int>(i)), shape.image, models::Resize::kArea));
+    frames.push_back(
+        models::image_planes(noise_image(shape.image, static_cast<int>(i)), shape.image, models::Resize::kArea));
   const cv::Mat stack = models::stack_planes(frames);
   const cv::Mat goal = models::image_planes(noise_image(shape.image, 99), shape.image, models::Resize::kArea);
-  for (auto _ : state) {
+  const auto step = [&] {
     const std::vector<float> cond = model.encode(stack, explore ? cv::Mat() : goal);
     if (!explore) benchmark::DoNotOptimize(model.distance(cond));
     nomad::SeededGaussian noise(7);
     benchmark::DoNotOptimize(model.sample(cond, noise).data());
-  }
+  };
+  step();  // warm-up: first-call allocations of either back end
+  for (auto _ : state) step();
   state.counters["threads"] = thread_count(state);
   state.SetLabel(folder.string());
 }
@@ -244,9 +246,10 @@ int main(int argc, char** argv) {
           ->UseRealTime();
   for (bool explore : {false, true})
     for (const auto& [name, backend] : backends)
-      benchmark::RegisterBenchmark(
-          (std::string(explore ? "NomadStep/explore/" : "NomadStep/navigate/") + name).c_str(),
-          [root, explore, backend = backend](benchmark::State& s) { BM_NomadStep(s, root / "nomad", explore, backend); })
+      benchmark::RegisterBenchmark((std::string(explore ? "NomadStep/explore/" : "NomadStep/navigate/") + name).c_str(),
+                                   [root, explore, backend = backend](benchmark::State& s) {
+                                     BM_NomadStep(s, root / "nomad", explore, backend);
+                                   })
           ->Arg(1)
           ->Arg(0)
           ->ArgName("threads")

@@ -16,9 +16,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // How one stage's call went: its wall time and, if it threw, why.
 struct StageOutcome {
@@ -72,10 +70,13 @@ Pipeline::Pipeline(const Parameters& section, RobotDescription robot, const Plug
       mission_(std::move(mission)),
       logger_(logger.child("pipeline")) {
   const MissionContext* m = mission_.get();
-  guidance_ = make_stage<GuidanceSource>(section, "guidance", *robot_, m, time_limits, registry, logger, seed, names_[0]);
-  mapper_ = make_stage<TraversabilityMapper>(section, "mapper", *robot_, m, time_limits, registry, logger, seed, names_[1]);
+  guidance_ =
+      make_stage<GuidanceSource>(section, "guidance", *robot_, m, time_limits, registry, logger, seed, names_[0]);
+  mapper_ =
+      make_stage<TraversabilityMapper>(section, "mapper", *robot_, m, time_limits, registry, logger, seed, names_[1]);
   refiner_ = make_stage<Refiner>(section, "refiner", *robot_, m, time_limits, registry, logger, seed, names_[2]);
-  supervisor_ = make_stage<SafetySupervisor>(section, "supervisor", *robot_, m, time_limits, registry, logger, seed, names_[3]);
+  supervisor_ =
+      make_stage<SafetySupervisor>(section, "supervisor", *robot_, m, time_limits, registry, logger, seed, names_[3]);
   tracker_ = make_stage<Tracker>(section, "tracker", *robot_, m, time_limits, registry, logger, seed, names_[4]);
   decision_timeout_ = section.get_double("decision_timeout");
   stop_on_goal_ = section.get_bool("stop_on_goal");
@@ -114,7 +115,8 @@ const FrameReport& Pipeline::on_frame(const Observation& observation) {
     if (r.decision.action == Decision::Action::kTrack) r.decision.trajectory = r.decision.trajectory.to_odom();
     if (logger_.enabled(LogLevel::kDebug))
       logger_.debug("frame ", r.sequence, " t=", observation.time, ": ", to_string(r.decision.action), " (",
-                    r.decision.reason, "); refinement ", r.refinement.status.empty() ? "-" : r.refinement.brief_report());
+                    r.decision.reason, "); refinement ",
+                    r.refinement.status.empty() ? "-" : r.refinement.brief_report());
     decision_ = r.decision;
     decision_time_ = observation.time;
     has_decision_ = true;
@@ -134,9 +136,8 @@ const FrameReport& Pipeline::on_frame(const Observation& observation) {
   // this frame's field is used, or by `mapping`'s destructor on every early return.
   std::future<StageOutcome> mapping;
   if (concurrent_mapper_ && observation.state.is_finite())
-    mapping = std::async(std::launch::async, [this, &r, &observation] {
-      return run_stage([&] { r.field = mapper_->map(observation); });
-    });
+    mapping = std::async(std::launch::async,
+                         [this, &r, &observation] { return run_stage([&] { r.field = mapper_->map(observation); }); });
 
   if (!observation.state.is_finite()) {
     fail_frame("observation", "non-finite robot state");

@@ -41,8 +41,9 @@ cv::Mat image_planes(const cv::Mat& rgb, cv::Size size, Resize resize) {
   cv::Mat planes(3 * size.height, size.width, CV_32F);
   for (int c = 0; c < 3; ++c) {
     cv::Mat plane = planes.rowRange(c * size.height, (c + 1) * size.height);
-    channels[static_cast<std::size_t>(c)].convertTo(plane, CV_32F, 1.0 / kStd[static_cast<std::size_t>(c)],
-                                                    -kMean[static_cast<std::size_t>(c)] / kStd[static_cast<std::size_t>(c)]);
+    channels[static_cast<std::size_t>(c)].convertTo(
+        plane, CV_32F, 1.0 / kStd[static_cast<std::size_t>(c)],
+        -kMean[static_cast<std::size_t>(c)] / kStd[static_cast<std::size_t>(c)]);
   }
   return planes;
 }

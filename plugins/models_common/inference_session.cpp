@@ -12,10 +12,11 @@ namespace saferpath::models {
 
 InferenceSession::~InferenceSession() = default;
 
-void add_backend_parameters(ParameterSchema& s, const std::string& default_backend) {
-  s.add_enum("backend", default_backend, {"opencv", "torch"},
+void add_backend_parameters(ParameterSchema& s) {
+  s.add_enum("backend", "auto", {"auto", "opencv", "torch"},
              "Inference back end: opencv = the ONNX file through OpenCV DNN; torch = its TorchScript twin "
-             "(model.onnx -> model.torchscript) through libtorch (docs/models.md, \"Inference back ends\")");
+             "(model.onnx -> model.torchscript) through libtorch, faster for every network here; auto = torch where "
+             "this build has libtorch, else opencv (docs/models.md, \"Inference back ends\")");
   s.add_int("torch_threads", 1,
             "libtorch intra-op threads for the torch back end (process-wide; measured: 1 is fastest on 2 cores)")
       .range(1, 256);
@@ -29,9 +30,12 @@ bool torch_backend_available() {
 #endif
 }
 
+Backend default_backend() { return torch_backend_available() ? Backend::kTorch : Backend::kOpenCv; }
+
 BackendOptions backend_options(const Parameters& p) {
   BackendOptions o;
-  o.backend = p.get_enum("backend") == "torch" ? Backend::kTorch : Backend::kOpenCv;
+  const std::string& asked = p.get_enum("backend");
+  o.backend = asked == "auto" ? default_backend() : asked == "torch" ? Backend::kTorch : Backend::kOpenCv;
   o.torch_threads = static_cast<int>(p.get_int("torch_threads"));
   if (o.backend == Backend::kTorch && !torch_backend_available())
     p.fail("backend",

@@ -30,15 +30,18 @@ struct BackendOptions {
   int torch_threads = 1;  // libtorch intra-op threads (process-wide; set before every forward)
 };
 
-// `backend` (opencv | torch, default `default_backend`) and `torch_threads`, with the
-// learned plugins' common descriptions.
-void add_backend_parameters(ParameterSchema& schema, const std::string& default_backend);
-// The options those parameters give. Fails on `backend` ("torch" in a build without libtorch:
-// the message names the package to install).
+// `backend` (auto | opencv | torch, default auto) and `torch_threads`, with the learned plugins'
+// common descriptions.
+void add_backend_parameters(ParameterSchema& schema);
+// The options those parameters give: auto is torch where this build has it, else opencv. Fails
+// on `backend` ("torch" in a build without libtorch: the message names the package to install).
 BackendOptions backend_options(const Parameters& parameters);
 
 // True when this build has the `torch` back end.
 bool torch_backend_available();
+
+// What `backend: auto` resolves to in this build: torch where available, else opencv.
+Backend default_backend();
 
 // The TorchScript file the `torch` back end reads for an ONNX file: the same path with the
 // extension .torchscript (model.onnx -> model.torchscript).

@@ -4,7 +4,8 @@ namespace saferpath::models {
 
 void add_input_parameters(ParameterSchema& s, const ModelDefaults& d) {
   s.add_int("image_width", d.image_width, "Width W of the network's input images (the graph's input shape)")
-      .unit("px").range(1, 4096);
+      .unit("px")
+      .range(1, 4096);
   s.add_int("image_height", d.image_height, "Height H of the network's input images").unit("px").range(1, 4096);
   s.add_int("context_size", d.context_size,
             "Past frames stacked with the current one, oldest first (obs_img has 3 * (context_size + 1) channels)")
@@ -56,10 +57,12 @@ void add_metric_parameters(ParameterSchema& s) {
   s.add_double("metric_scale", 0.5,
                "Metres per model unit (one training waypoint step). 0.5 = the official SaferPath factor, which "
                "puts the horizon inside the camera's ground view (docs/models.md, \"Metric scale\")")
-      .unit("m").greater_than(0.0);
+      .unit("m")
+      .greater_than(0.0);
   s.add_double("nominal_speed", 0.0,
                "Time between waypoints dt = metric_scale / nominal_speed (0 = the robot's max linear velocity)")
-      .unit("m/s").at_least(0.0);
+      .unit("m/s")
+      .at_least(0.0);
 }
 
 MetricSettings metric_settings(const Parameters& p, const RobotDescription& robot) {

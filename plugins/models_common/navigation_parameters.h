@@ -2,9 +2,9 @@
 // The parameters the navigation-model plugins share (gnm, vint, nomad): input images and
 // context, the topological map, and the metric conversion of their outputs.
 
-#include <opencv2/core/types.hpp>
-
 #include <string>
+
+#include <opencv2/core/types.hpp>
 
 #include "saferpath/mission.h"
 #include "saferpath/parameters.h"

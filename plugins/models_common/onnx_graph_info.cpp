@@ -59,11 +59,20 @@ class Reader {
 
   void skip(int wire_type) {
     switch (wire_type) {
-      case kVarint: varint(); return;
-      case kFixed64: advance(8); return;
-      case kLengthDelimited: bytes(); return;
-      case kFixed32: advance(4); return;
-      default: malformed("unsupported wire type");
+      case kVarint:
+        varint();
+        return;
+      case kFixed64:
+        advance(8);
+        return;
+      case kLengthDelimited:
+        bytes();
+        return;
+      case kFixed32:
+        advance(4);
+        return;
+      default:
+        malformed("unsupported wire type");
     }
   }
 

@@ -16,12 +16,14 @@ namespace {
 
 bool is_image(const fs::path& p) {
   std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
 }
 
 bool is_whole_number(const std::string& s) {
-  return !s.empty() && s.size() <= 9 && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+  return !s.empty() && s.size() <= 9 &&
+         std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
 }  // namespace
@@ -44,14 +46,13 @@ TopologicalMap::TopologicalMap(const std::string& folder) : folder_(folder) {
                                it->second.filename().string() + "' and '" + entry.path().filename().string() + "')");
   }
   if (ec) throw std::runtime_error("topomap " + folder_ + ": cannot list the folder: " + ec.message());
-  if (by_index.empty())
-    throw std::runtime_error("topomap " + folder_ + " is empty: no node images 0.png ... N.png");
+  if (by_index.empty()) throw std::runtime_error("topomap " + folder_ + " is empty: no node images 0.png ... N.png");
   long expected = 0;
   for (const auto& [index, path] : by_index) {
     if (index != expected)
       throw std::runtime_error("topomap " + folder_ + ": node numbers must be 0 ... N without gaps; node " +
-                               std::to_string(expected) + " is missing (next image is '" +
-                               path.filename().string() + "')");
+                               std::to_string(expected) + " is missing (next image is '" + path.filename().string() +
+                               "')");
     ++expected;
     const cv::Mat bgr = cv::imread(path.string(), cv::IMREAD_COLOR);
     if (bgr.empty()) throw std::runtime_error("topomap " + folder_ + ": cannot read image '" + path.string() + "'");

@@ -28,8 +28,8 @@ TopomapStep TopomapNavigator::step(NodeDistanceModel& model) {
   const std::size_t count = s.last - s.first + 1;
   s.distances = model.distances(s.first, s.last);
   if (s.distances.size() != count)
-    throw std::runtime_error("topomap: the model returned " + std::to_string(s.distances.size()) +
-                             " distances for " + std::to_string(count) + " nodes");
+    throw std::runtime_error("topomap: the model returned " + std::to_string(s.distances.size()) + " distances for " +
+                             std::to_string(count) + " nodes");
   for (double d : s.distances)
     if (!std::isfinite(d)) throw std::runtime_error("topomap: the model returned a non-finite distance");
   const std::size_t min_idx =

@@ -17,6 +17,9 @@ struct TorchSession::Module {
 namespace {
 
 constexpr const char* kInterfaceFile = "saferpath_interface.json";
+// Forwards after the dry one at load (measured: the second and third forward of a frozen traced
+// graph can take several times the steady time while the executor profiles and optimises).
+constexpr int kWarmUpRuns = 2;
 
 // [[name, [d0, d1, ...]], ...] -> TensorDecls.
 std::vector<TensorDecl> tensors_of(const nlohmann::json& list) {
@@ -66,7 +69,8 @@ TorchSession::TorchSession(const std::string& path, ModelSpec spec, int threads)
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path_, ec))
     throw std::runtime_error("model file not found: " + path_ +
-                             " \u2014 export it with tools/export_torchscript.py (see docs/models.md)");
+                             " \u2014 export it with tools/export_onnx.py (which writes it beside the ONNX graph) or, "
+                             "for a trained model folder, tools/export_torchscript.py (see docs/models.md)");
   torch::jit::ExtraFilesMap extra{{kInterfaceFile, ""}};
   try {
     module_->module = torch::jit::load(path_, c10::nullopt, extra);
@@ -90,7 +94,9 @@ TorchSession::TorchSession(const std::string& path, ModelSpec spec, int threads)
   inputs_.assign(spec_.inputs.size(), cv::Mat());
   for (std::size_t i = 0; i < spec_.inputs.size(); ++i) set_input(i, zero_blob(spec_.inputs[i].shape));
   try {
-    forward();
+    // TorchScript's profiling executor records the first runs and optimises the graph after
+    // them: the dry forward and the warm-up runs keep that cost out of the first frames.
+    for (int run = 0; run < 1 + kWarmUpRuns; ++run) forward();
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(std::string(e.what()) + " (dry forward at load on zero inputs)");
   }

@@ -19,11 +19,12 @@ namespace saferpath::models {
 // (extra file `saferpath_interface.json`: inputs and outputs as [name, shape] in call and
 // return order). Construction loads `path` and checks, throwing std::runtime_error (messages
 // start with the path unless the file is missing):
-//   1. the file exists ("model file not found: ... export it with tools/export_torchscript.py");
+//   1. the file exists ("model file not found: ... export it with tools/export_onnx.py ...");
 //   2. libtorch loads it and it carries the interface ("not a SaferPath TorchScript file");
 //   3. the interface has exactly the names of `spec` and the inputs its shapes (wildcards -1
 //      resolved from the file);
-//   4. a dry forward on zero inputs runs and gives outputs of the spec's shapes.
+//   4. a dry forward on zero inputs runs and gives outputs of the spec's shapes (then two
+//      warm-up forwards, so that the executor's profiling runs are not a frame's).
 // Inputs are passed by name (spec order need not be call order).
 //
 // `threads`: libtorch's intra-op threads, a process-wide setting that forward() re-applies when

@@ -9,9 +9,11 @@ namespace saferpath::models {
 
 ParameterSchema WaypointGuidance::schema(const ModelDefaults& defaults) {
   ParameterSchema s;
-  s.add_path("model", "", "ONNX file of the network (tools/export_onnx.py; docs/models.md); the torch back end "
-                          "reads its TorchScript twin beside it").required();
-  add_backend_parameters(s, "opencv");
+  s.add_path("model", "",
+             "ONNX file of the network (tools/export_onnx.py; docs/models.md); the torch back end "
+             "reads its TorchScript twin beside it")
+      .required();
+  add_backend_parameters(s);
   add_input_parameters(s, defaults);
   add_topomap_parameters(s);
   add_metric_parameters(s);
@@ -22,20 +24,22 @@ ParameterSchema WaypointGuidance::schema(const ModelDefaults& defaults) {
 }
 
 WaypointGuidance::WaypointGuidance(const Parameters& p, const PluginContext& context)
-    : queue_(static_cast<std::size_t>(p.get_int("context_size")),
-             [size = input_size(p)](const cv::Mat& rgb) { return image_planes(rgb, size, Resize::kArea); },
-             static_cast<std::size_t>(p.get_int("context_stride"))),
+    : queue_(
+          static_cast<std::size_t>(p.get_int("context_size")),
+          [size = input_size(p)](const cv::Mat& rgb) { return image_planes(rgb, size, Resize::kArea); },
+          static_cast<std::size_t>(p.get_int("context_stride"))),
       metric_(metric_settings(p, *context.robot)),
       heading_(p.get_enum("heading") == "model" ? HeadingSource::kModel : HeadingSource::kGeometry),
       logger_(context.logger) {
   const cv::Size size = input_size(p);
-  network_ = std::make_unique<WaypointNetwork>(p.get_path("model"), size,
-                                               static_cast<std::size_t>(p.get_int("context_size")),
-                                               static_cast<std::size_t>(p.get_int("waypoints")), backend_options(p));
+  network_ =
+      std::make_unique<WaypointNetwork>(p.get_path("model"), size, static_cast<std::size_t>(p.get_int("context_size")),
+                                        static_cast<std::size_t>(p.get_int("waypoints")), backend_options(p));
   const std::string folder = topomap_folder(p, context.mission);
   if (folder.empty())
-    p.fail("topomap", "is required: name a topomap folder, or run in an experiment whose `topomap:` section "
-                      "records one per trial");
+    p.fail("topomap",
+           "is required: name a topomap folder, or run in an experiment whose `topomap:` section "
+           "records one per trial");
   topomap_ = std::make_unique<TopologicalMap>(folder);
   for (std::size_t i = 0; i < topomap_->size(); ++i)
     node_planes_.push_back(image_planes(topomap_->node(i), size, Resize::kArea));
@@ -58,8 +62,8 @@ Guidance WaypointGuidance::propose(const Observation& observation) {
   queue_.push(observation);
   if (!queue_.ready()) {
     g.status = Guidance::Status::kNoGuidance;
-    g.message = "context queue filling (" + std::to_string(queue_.size()) + " of " +
-                std::to_string(queue_.capacity()) + " frames)";
+    g.message = "context queue filling (" + std::to_string(queue_.size()) + " of " + std::to_string(queue_.capacity()) +
+                " frames)";
     return g;
   }
   const cv::Mat stack = stack_planes(queue_.frames());
@@ -68,8 +72,8 @@ Guidance WaypointGuidance::propose(const Observation& observation) {
       [](const WaypointNetwork::Prediction& p) { return p.distance; });
   const TopomapStep step = navigator_->step(window);
   const WaypointNetwork::Prediction& chosen = window.output(step.subgoal - step.first);
-  g.trajectory = to_metric(decode_gnm_vint(chosen.action.data(), network_->waypoints(), heading_), metric_.scale,
-                           metric_.dt);
+  g.trajectory =
+      to_metric(decode_gnm_vint(chosen.action.data(), network_->waypoints(), heading_), metric_.scale, metric_.dt);
   g.trajectory.capture_pose = observation.state.pose;
   g.goal_reached = step.goal_reached;
   std::ostringstream m;

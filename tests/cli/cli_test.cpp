@@ -126,18 +126,17 @@ TEST(Cli, ModelPipelinesWithoutWeightsSayWhereTheFileIsAndHowToExportIt) {
     EXPECT_EQ(run("validate " + file).code, 0) << model;
     const Result r = run("dry-run " + file + " --frames 1 --set " + set);
     EXPECT_EQ(r.code, 3) << r.output;
-    const std::string missing = absent + "/" + model + (model == "nomad" ? "/encoder.onnx" : "/model.onnx");
-    EXPECT_NE(r.output.find("model file not found: " + missing +
-                            " \u2014 export it with tools/export_onnx.py (see docs/models.md)"),
-              std::string::npos)
-        << r.output;
+    // The ONNX graph or its TorchScript twin, whichever the default back end of this build reads.
+    const std::string missing = absent + "/" + model + (model == "nomad" ? "/encoder." : "/model.");
+    EXPECT_NE(r.output.find("model file not found: " + missing), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(" \u2014 export it with tools/export_onnx.py"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("'pipeline.guidance'"), std::string::npos) << r.output;
   }
   // The shipped paths themselves, unless someone has exported the weights into models/.
   if (!std::filesystem::exists(source("models/gnm/model.onnx"))) {
     const Result r = run("dry-run " + source("configs/pipelines/gnm.yaml") + " --frames 1");
     EXPECT_EQ(r.code, 3);
-    EXPECT_NE(r.output.find("model file not found: " + source("models/gnm/model.onnx")), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("model file not found: " + source("models/gnm/model.")), std::string::npos) << r.output;
   }
 }
 

@@ -152,7 +152,7 @@ TEST_P(WaypointPlugins, OnTheFixtureTopomapTheSubgoalsPredictionIsReturnedAndRes
   const std::size_t subgoal = std::stoul(out.message.substr(at + 8));
   ASSERT_LT(subgoal, 5u);
   // The network run by hand on the same context against that node.
-  models::WaypointNetwork net(model, {85, 64}, 5, 5);
+  models::WaypointNetwork net(model, {85, 64}, 5, 5, {models::default_backend(), 1});  // what `auto` runs
   std::vector<cv::Mat> planes;
   for (const auto& f : g["inputs"]["frames"])
     planes.push_back(models::image_planes(test::fixture_rgb(f), {85, 64}, models::Resize::kArea));
@@ -184,7 +184,7 @@ TEST_F(ModelPlugins, NomadSamplesAreTheSeededDdpmRunInMetres) {
 
   // The same computation by hand: encoder on the goal (mask 0), DDPM with the frame's derived
   // noise stream, ACTION_STATS, cumulative sum, x 0.5 m.
-  nomad::NomadModel model(model_fixture("nomad"), nomad::NomadShape{});
+  nomad::NomadModel model(model_fixture("nomad"), nomad::NomadShape{}, 10, {models::default_backend(), 1});
   std::vector<cv::Mat> planes;
   for (const auto& f : g["inputs"]["frames"])
     planes.push_back(models::image_planes(test::fixture_rgb(f), {96, 96}, models::Resize::kArea));
@@ -255,60 +255,61 @@ TEST_F(ModelPlugins, DepthAnythingGivesTheGoldenNormalisedDepthAtTheFrameSize) {
 
 // --- Errors ------------------------------------------------------------------------------
 
+// The opencv back end's messages (the torch back end's: below).
 TEST_F(ModelPlugins, MissingModelFilesNameThePathAndTheExportTool) {
   const std::string missing = (goal_map_ / "absent" / "model.onnx").string();
   const std::string e =
-      error_of<GuidanceSource>("{plugin: gnm, model: " + missing + ", topomap: " + goal_map_.string() + "}");
+      error_of<GuidanceSource>("{plugin: gnm, backend: opencv, model: " + missing + ", topomap: " + goal_map_.string() + "}");
   EXPECT_NE(
       e.find("model file not found: " + missing + " \u2014 export it with tools/export_onnx.py (see docs/models.md)"),
       std::string::npos)
       << e;
   EXPECT_NE(e.find("failed to construct for 'guidance'"), std::string::npos) << e;
   const std::string n =
-      error_of<GuidanceSource>("{plugin: nomad, model_dir: " + goal_map_.string() + ", mode: explore}");
+      error_of<GuidanceSource>("{plugin: nomad, backend: opencv, model_dir: " + goal_map_.string() + ", mode: explore}");
   EXPECT_NE(n.find("model file not found: " + (goal_map_ / "encoder.onnx").string()), std::string::npos) << n;
   robot_.camera = CameraModel({60.0, 60.0, 41.5, 31.5, {}, 84, 64}, {0.5, 0.0, 0.0, 0.0});
-  const std::string d = error_of<DepthEstimator>("{plugin: depth_anything_v2, model: " + missing + "}");
+  const std::string d = error_of<DepthEstimator>("{plugin: depth_anything_v2, backend: opencv, model: " + missing + "}");
   EXPECT_NE(d.find("model file not found: " + missing), std::string::npos) << d;
 }
 
 TEST_F(ModelPlugins, WrongNamesShapesAndNonOnnxFilesSayWhatWasExpectedAndFound) {
   const std::string topomap = ", topomap: " + goal_map_.string() + "}";
   const std::string wrong = model_fixture("bad/wrong_io.onnx");
-  std::string e = error_of<GuidanceSource>("{plugin: vint, model: " + wrong + topomap);
+  std::string e = error_of<GuidanceSource>("{plugin: vint, backend: opencv, model: " + wrong + topomap);
   EXPECT_NE(e.find(wrong + ": inputs: expected obs_img [1,18,64,85], goal_img [1,3,64,85]; found x [1,3,64,85]"),
             std::string::npos)
       << e;
   const std::string not_onnx = model_fixture("bad/not_onnx.onnx");
-  e = error_of<GuidanceSource>("{plugin: gnm, model: " + not_onnx + topomap);
+  e = error_of<GuidanceSource>("{plugin: gnm, backend: opencv, model: " + not_onnx + topomap);
   EXPECT_NE(e.find(not_onnx + ": not an ONNX model"), std::string::npos) << e;
   const std::string gnm = model_fixture("gnm/model.onnx");
-  e = error_of<GuidanceSource>("{plugin: gnm, model: " + gnm + ", image_width: 96" + topomap);
+  e = error_of<GuidanceSource>("{plugin: gnm, backend: opencv, model: " + gnm + ", image_width: 96" + topomap);
   EXPECT_NE(e.find(gnm + ": input obs_img: expected shape obs_img [1,18,64,96]; found obs_img [1,18,64,85]"),
             std::string::npos)
       << e;
-  e = error_of<GuidanceSource>("{plugin: gnm, model: " + gnm + ", context_size: 3" + topomap);
+  e = error_of<GuidanceSource>("{plugin: gnm, backend: opencv, model: " + gnm + ", context_size: 3" + topomap);
   EXPECT_NE(e.find("expected shape obs_img [1,12,64,85]; found obs_img [1,18,64,85]"), std::string::npos) << e;
-  e = error_of<GuidanceSource>("{plugin: gnm, model: " + gnm + ", waypoints: 8" + topomap);
+  e = error_of<GuidanceSource>("{plugin: gnm, backend: opencv, model: " + gnm + ", waypoints: 8" + topomap);
   EXPECT_NE(e.find(gnm + ": output action: expected shape action [1,8,4]; the network computes action [1,5,4]"),
             std::string::npos)
       << e;
-  e = error_of<GuidanceSource>("{plugin: nomad, model_dir: " + model_fixture("nomad") +
+  e = error_of<GuidanceSource>("{plugin: nomad, backend: opencv, model_dir: " + model_fixture("nomad") +
                                ", mode: explore, num_samples: 4}");
   EXPECT_NE(e.find("unet.onnx: input sample: expected shape sample [4,8,2]; found sample [8,8,2]"), std::string::npos)
       << e;
-  e = error_of<DepthEstimator>("{plugin: depth_anything_v2, model: " + gnm + "}");
+  e = error_of<DepthEstimator>("{plugin: depth_anything_v2, backend: opencv, model: " + gnm + "}");
   EXPECT_NE(e.find("inputs: expected image [1,3,?,?]; found obs_img [1,18,64,85], goal_img [1,3,64,85]"),
             std::string::npos)
       << e;
   // A graph for another input size than the camera needs: a configuration error at input_size.
   robot_.camera = CameraModel({50.0, 50.0, 47.5, 47.5, {}, 96, 96}, {0.5, 0.0, 0.0, 0.0});
-  e = error_of<DepthEstimator>("{plugin: depth_anything_v2, model: " + model_fixture("depth_anything_v2/model.onnx") +
+  e = error_of<DepthEstimator>("{plugin: depth_anything_v2, backend: opencv, model: " + model_fixture("depth_anything_v2/model.onnx") +
                                ", input_size: 56}");
   EXPECT_NE(e.find("input_size"), std::string::npos) << e;
   EXPECT_NE(e.find("takes 70x56 images, but input_size 56 for 96x96 camera frames needs 56x56"), std::string::npos)
       << e;
-  e = error_of<DepthEstimator>("{plugin: depth_anything_v2, model: " + model_fixture("depth_anything_v2/model.onnx") +
+  e = error_of<DepthEstimator>("{plugin: depth_anything_v2, backend: opencv, model: " + model_fixture("depth_anything_v2/model.onnx") +
                                ", input_size: 50}");
   EXPECT_NE(e.find("must be a multiple of 14"), std::string::npos) << e;
 }
@@ -328,7 +329,7 @@ TEST_F(ModelPlugins, TorchBackEndErrorsNameTheFileTheToolAndTheInterface) {
   fs::copy_file(model_fixture("gnm/model.onnx"), alone / "model.onnx", fs::copy_options::overwrite_existing);
   std::string e = error_of<GuidanceSource>("{plugin: gnm, model: " + (alone / "model.onnx").string() + topomap);
   EXPECT_NE(e.find("model file not found: " + (alone / "model.torchscript").string() +
-                   " \u2014 export it with tools/export_torchscript.py"),
+                   " \u2014 export it with tools/export_onnx.py (which writes it beside the ONNX graph)"),
             std::string::npos)
       << e;
   // Not TorchScript at all.

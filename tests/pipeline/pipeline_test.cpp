@@ -1,4 +1,4 @@
-#include <gtest/gtest.h>
+#include "saferpath/pipeline.h"
 
 #include <cmath>
 #include <limits>
@@ -7,13 +7,14 @@
 #include <thread>
 #include <vector>
 
+#include <gtest/gtest.h>
+
+#include "../plugins/analytic_fields.h"
 #include "saferpath/config_schemas.h"
 #include "saferpath/config_validation.h"
-#include "saferpath/pipeline.h"
 #include "saferpath/pipeline_document.h"
 #include "saferpath/plugin_registry.h"
 #include "saferpath/tube.h"
-#include "../plugins/analytic_fields.h"
 #include "saferpath/unicycle.h"
 
 namespace saferpath {
@@ -71,7 +72,8 @@ class SamplingGuidance : public GuidanceSource {
   Guidance propose(const Observation&) override {
     Guidance g;
     for (double y : {0.0, 0.5, -0.8})
-      g.samples.push_back(Trajectory::from_points({{0, 0}, {0.5, y}, {1.0, y}, {1.5, y}, {2.0, y}}, 0.5, Frame::kRobot));
+      g.samples.push_back(
+          Trajectory::from_points({{0, 0}, {0.5, y}, {1.0, y}, {1.5, y}, {2.0, y}}, 0.5, Frame::kRobot));
     g.trajectory = g.samples[0];
     g.chosen_sample = 0;
     if (safest_) g.sample_choice = Guidance::SampleChoice::kSafest;
@@ -131,7 +133,11 @@ template <class Base, class T>
 PluginInfo faulty(const std::string& name) {
   ParameterSchema s;
   s.add_enum("mode", "ok", {"ok", "throw", "nan", "nan_cost", "goal", "none"}, "Fault to inject");
-  return PluginInfo{Base::kKind, name, "fault injection", "", s,
+  return PluginInfo{Base::kKind,
+                    name,
+                    "fault injection",
+                    "",
+                    s,
                     [](const Parameters& p, const PluginContext&) { return std::make_unique<T>(p.get_enum("mode")); }};
 }
 
@@ -169,8 +175,9 @@ class PipelineTest : public ::testing::Test {
     ConfigNode tree = ConfigLoader().load_file(file);
     ConfigLoader::apply_overrides(tree, overrides);
     const Parameters p = ParameterValidator(&registry_).validate_or_throw(tree, pipeline_document_schema());
-    return std::make_unique<Pipeline>(p.get_section("pipeline"), RobotDescription::from_parameters(p.get_section("robot")),
-                                      registry_, Logger(LogLevel::kOff), 1);
+    return std::make_unique<Pipeline>(p.get_section("pipeline"),
+                                      RobotDescription::from_parameters(p.get_section("robot")), registry_,
+                                      Logger(LogLevel::kOff), 1);
   }
 
   static Observation frame(double t, const RobotState& s) {
@@ -247,7 +254,8 @@ TEST_P(StageFaults, ThrowingOrNonFiniteStageYieldsAStopWithAReason) {
 
 INSTANTIATE_TEST_SUITE_P(
     Pipeline, StageFaults,
-    ::testing::Values(FaultCase{"pipeline.guidance={plugin: faulty, mode: throw}", "guidance: threw: model file vanished"},
+    ::testing::Values(FaultCase{"pipeline.guidance={plugin: faulty, mode: throw}",
+                                "guidance: threw: model file vanished"},
                       FaultCase{"pipeline.guidance={plugin: faulty, mode: nan}", "guidance: non-finite trajectory"},
                       FaultCase{"pipeline.refiner={plugin: faulty, mode: throw}", "refiner: threw: solver exploded"},
                       FaultCase{"pipeline.refiner={plugin: faulty, mode: nan}", "refiner: non-finite"},

@@ -26,7 +26,7 @@ class DepthAnythingV2 final : public DepthEstimator {
               "Target side of the network input, a multiple of 14 (upstream 518); the frame is scaled to cover "
               "input_size x input_size keeping its aspect ratio (docs/models.md, measured speed per size)")
         .unit("px").range(14, 4096);
-    models::add_backend_parameters(s, "opencv");
+    models::add_backend_parameters(s);
     return s;
   }
 

@@ -29,7 +29,7 @@ class NomadGuidance final : public GuidanceSource {
                "Folder with the exported graphs encoder.onnx, unet.onnx and dist.onnx (tools/export_onnx.py; "
                "docs/models.md), or their TorchScript twins (.torchscript) for the torch back end")
         .required();
-    models::add_backend_parameters(s, "opencv");
+    models::add_backend_parameters(s);
     s.add_enum("mode", "navigate", {"navigate", "explore"},
                "navigate: follow the topological map (goal mask 0); explore: goal-free (goal mask 1; a topomap is "
                "ignored)");
