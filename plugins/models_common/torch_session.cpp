@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include <dlfcn.h>
+
 #include <ATen/Parallel.h>
 #include <nlohmann/json.hpp>
 #include <torch/script.h>
@@ -53,6 +55,16 @@ std::vector<std::size_t> positions(const std::string& path, const char* what, st
   return out;
 }
 
+// Debian's libtorch does its matrix products with OpenBLAS, whose pthreads build keeps a thread
+// pool of its own (every core by default) beside libtorch's intra-op threads and serialises
+// concurrent callers: two networks on two threads (a concurrent mapper) then wait for each
+// other. Its thread count follows the session's where the symbol is there (process-wide).
+void set_blas_threads(int threads) {
+  using SetThreads = void (*)(int);
+  if (void* symbol = dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))
+    reinterpret_cast<SetThreads>(symbol)(threads);
+}
+
 cv::Mat to_blob(const at::Tensor& tensor) {
   const at::Tensor t = tensor.to(at::kFloat).contiguous();
   std::vector<int> sizes(t.sizes().begin(), t.sizes().end());
@@ -91,6 +103,7 @@ TorchSession::TorchSession(const std::string& path, ModelSpec spec, int threads)
   input_position_ = positions(path_, "inputs", spec_.inputs, declared_inputs, true);
   output_position_ = positions(path_, "outputs", spec_.outputs, declared_outputs, false);
   module_->module.eval();
+  set_blas_threads(threads_);
   inputs_.assign(spec_.inputs.size(), cv::Mat());
   for (std::size_t i = 0; i < spec_.inputs.size(); ++i) set_input(i, zero_blob(spec_.inputs[i].shape));
   try {

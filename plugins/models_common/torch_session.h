@@ -28,7 +28,8 @@ namespace saferpath::models {
 // Inputs are passed by name (spec order need not be call order).
 //
 // `threads`: libtorch's intra-op threads, a process-wide setting that forward() re-applies when
-// another caller changed it. Thread-safety: one thread at a time.
+// another caller changed it; OpenBLAS's threads (libtorch's BLAS on Debian) are set to the same
+// count at load, also process-wide. Thread-safety: one thread at a time.
 class TorchSession final : public InferenceSession {
  public:
   TorchSession(const std::string& path, ModelSpec spec, int threads);
