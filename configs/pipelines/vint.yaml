@@ -11,6 +11,9 @@ extends: ../methods/saferpath.yaml
 robot: {extends: ../robots/turtlebot3.yaml}
 seed: 1
 pipeline:
+  # The depth network beside the guidance network (docs/models.md, "Inference back ends": a NoMaD frame
+  # 235 ms with it on 2 cores, up to 338 ms without).
+  concurrent_mapper: true
   guidance:
     plugin: vint
     model: ../../models/vint/model.onnx
