@@ -12,6 +12,65 @@
 namespace saferpath::tsm {
 namespace {  // NOLINT(google-build-namespaces): one private copy per instruction set, on purpose
 
+// GroundProjector::project() on lanes: pitched pinhole, then radial and tangential distortion
+// (the same IEEE operations in the same order as the scalar version).
+template <class V>
+class LaneProjector {
+ public:
+  using D = typename V::D;
+  using M = typename V::M;
+
+  explicit LaneProjector(const ScoreLookUp& in)
+      : a0_(V::set(in.a[0])),
+        a1_(V::set(in.a[1])),
+        a2_(V::set(in.a[2])),
+        a3_(V::set(in.a[3])),
+        a4_(V::set(in.a[4])),
+        a5_(V::set(in.a[5])),
+        a6_(V::set(in.a[6])),
+        a7_(V::set(in.a[7])),
+        a8_(V::set(in.a[8])),
+        k1_(V::set(in.k1)),
+        k2_(V::set(in.k2)),
+        k3_(V::set(in.k3)),
+        p1_(V::set(in.p1)),
+        p2_(V::set(in.p2)),
+        fx_(V::set(in.fx)),
+        fy_(V::set(in.fy)),
+        cx_(V::set(in.cx)),
+        cy_(V::set(in.cy)),
+        fov_(V::set(in.fov_r2)),
+        one_(V::set(1.0)),
+        two_(V::set(2.0)),
+        two_p1_(V::mul(two_, p1_)),
+        two_p2_(V::mul(two_, p2_)),
+        min_depth_(V::set(1e-6)) {}
+
+  // Pixel (pu, pv) of the ground points (x, y); `front`: in front of the camera (Z > 1e-6, NaN
+  // false), `in_fov`: inside the undistorted field of view.
+  void project(D x, D y, D& pu, D& pv, M& front, M& in_fov) const {
+    const D X = V::add(V::add(V::mul(a0_, x), V::mul(a1_, y)), a2_);
+    const D Y = V::add(V::add(V::mul(a3_, x), V::mul(a4_, y)), a5_);
+    const D Z = V::add(V::add(V::mul(a6_, x), V::mul(a7_, y)), a8_);
+    front = V::gt(Z, min_depth_);
+    const D inv = V::div(one_, V::select(front, Z, one_));
+    const D xn = V::mul(X, inv), yn = V::mul(Y, inv);
+    const D r2 = V::add(V::mul(xn, xn), V::mul(yn, yn));
+    const D radial = V::add(one_, V::mul(r2, V::add(k1_, V::mul(r2, V::add(k2_, V::mul(r2, k3_))))));
+    const D xnyn2p1 = V::mul(V::mul(two_p1_, xn), yn);
+    const D xnyn2p2 = V::mul(V::mul(two_p2_, xn), yn);
+    const D xd = V::add(V::add(V::mul(xn, radial), xnyn2p1), V::mul(p2_, V::add(r2, V::mul(V::mul(two_, xn), xn))));
+    const D yd = V::add(V::add(V::mul(yn, radial), V::mul(p1_, V::add(r2, V::mul(V::mul(two_, yn), yn)))), xnyn2p2);
+    pu = V::add(V::mul(fx_, xd), cx_);
+    pv = V::add(V::mul(fy_, yd), cy_);
+    in_fov = V::le(r2, fov_);
+  }
+
+ private:
+  D a0_, a1_, a2_, a3_, a4_, a5_, a6_, a7_, a8_, k1_, k2_, k3_, p1_, p2_, fx_, fy_, cx_, cy_, fov_;
+  D one_, two_, two_p1_, two_p2_, min_depth_;
+};
+
 // Scores points [0, count - count % V::kLanes) and returns how many that is.
 template <class V>
 std::size_t score_lanes(const ScoreLookUp& in, const double* xy, std::size_t count, double* scores) {
@@ -21,14 +80,9 @@ std::size_t score_lanes(const ScoreLookUp& in, const double* xy, std::size_t cou
   using F = typename V::F;
   constexpr std::size_t L = V::kLanes;
 
-  const D a0 = V::set(in.a[0]), a1 = V::set(in.a[1]), a2 = V::set(in.a[2]);
-  const D a3 = V::set(in.a[3]), a4 = V::set(in.a[4]), a5 = V::set(in.a[5]);
-  const D a6 = V::set(in.a[6]), a7 = V::set(in.a[7]), a8 = V::set(in.a[8]);
-  const D k1 = V::set(in.k1), k2 = V::set(in.k2), k3 = V::set(in.k3), p1 = V::set(in.p1), p2 = V::set(in.p2);
-  const D fx = V::set(in.fx), fy = V::set(in.fy), cx = V::set(in.cx), cy = V::set(in.cy), fov = V::set(in.fov_r2);
-  const D one = V::set(1.0), two = V::set(2.0), zero = V::set(0.0);
-  const D two_p1 = V::mul(two, p1), two_p2 = V::mul(two, p2);  // the same products as in the loop
-  const D min_depth = V::set(1e-6), infinity = V::set(__builtin_huge_val());
+  const LaneProjector<V> projector(in);
+  const D one = V::set(1.0), zero = V::set(0.0);
+  const D infinity = V::set(__builtin_huge_val());
   const D w = V::set(in.width), h = V::set(in.height);
   const D lo_edge = V::set(-0.5), u_edge = V::sub(w, V::set(0.5)), v_edge = V::sub(h, V::set(0.5));
   const D u_max = V::sub(w, one), v_max = V::sub(h, one);
@@ -54,26 +108,14 @@ std::size_t score_lanes(const ScoreLookUp& in, const double* xy, std::size_t cou
       // The near-floor rule (NaN compares false, so NaN stays NaN).
       x = V::select(V::both(near_reads, V::both(V::ge(x, behind), V::lt(x, near_x))), near_x, x);
 
-      // GroundProjector::project(): pitched pinhole, then radial and tangential distortion.
-      const D X = V::add(V::add(V::mul(a0, x), V::mul(a1, y)), a2);
-      const D Y = V::add(V::add(V::mul(a3, x), V::mul(a4, y)), a5);
-      const D Z = V::add(V::add(V::mul(a6, x), V::mul(a7, y)), a8);
-      const M front = V::gt(Z, min_depth);
-      const D inv = V::div(one, V::select(front, Z, one));
-      const D xn = V::mul(X, inv), yn = V::mul(Y, inv);
-      const D r2 = V::add(V::mul(xn, xn), V::mul(yn, yn));
-      const D radial = V::add(one, V::mul(r2, V::add(k1, V::mul(r2, V::add(k2, V::mul(r2, k3))))));
-      const D xnyn2p1 = V::mul(V::mul(two_p1, xn), yn);
-      const D xnyn2p2 = V::mul(V::mul(two_p2, xn), yn);
-      const D xd = V::add(V::add(V::mul(xn, radial), xnyn2p1), V::mul(p2, V::add(r2, V::mul(V::mul(two, xn), xn))));
-      const D yd = V::add(V::add(V::mul(yn, radial), V::mul(p1, V::add(r2, V::mul(V::mul(two, yn), yn)))), xnyn2p2);
-      const D pu = V::add(V::mul(fx, xd), cx);
-      const D pv = V::add(V::mul(fy, yd), cy);
+      D pu, pv;
+      M front, in_fov;
+      projector.project(x, y, pu, pv, front, in_fov);
 
       // Which policy applies: inside the image and the field of view, or below the image.
       const M columns = V::both(V::ge(pu, lo_edge), V::lt(pu, u_edge));
       const M rows = V::both(V::ge(pv, lo_edge), V::lt(pv, v_edge));
-      const M inside = V::both(V::both(front, V::le(r2, fov)), V::both(columns, rows));
+      const M inside = V::both(V::both(front, in_fov), V::both(columns, rows));
       const M under = V::both(front, V::ge(pv, v_edge));
       const M below = V::both(below_reads, under);
       // Non-finite points score 1, unreadable ones the policy's value (below or out of view).
@@ -115,37 +157,20 @@ std::size_t observed_lanes(const ScoreLookUp& in, const double* xy, std::size_t 
   using D = typename V::D;
   using M = typename V::M;
   constexpr std::size_t L = V::kLanes;
-  const D a0 = V::set(in.a[0]), a1 = V::set(in.a[1]), a2 = V::set(in.a[2]);
-  const D a3 = V::set(in.a[3]), a4 = V::set(in.a[4]), a5 = V::set(in.a[5]);
-  const D a6 = V::set(in.a[6]), a7 = V::set(in.a[7]), a8 = V::set(in.a[8]);
-  const D k1 = V::set(in.k1), k2 = V::set(in.k2), k3 = V::set(in.k3), p1 = V::set(in.p1), p2 = V::set(in.p2);
-  const D fx = V::set(in.fx), fy = V::set(in.fy), cx = V::set(in.cx), cy = V::set(in.cy), fov = V::set(in.fov_r2);
-  const D one = V::set(1.0), two = V::set(2.0), zero = V::set(0.0);
-  const D two_p1 = V::mul(two, p1), two_p2 = V::mul(two, p2);
-  const D min_depth = V::set(1e-6), infinity = V::set(__builtin_huge_val());
+  const LaneProjector<V> projector(in);
+  const D one = V::set(1.0), zero = V::set(0.0), infinity = V::set(__builtin_huge_val());
   const D lo_edge = V::set(-0.5), u_edge = V::set(in.width - 0.5), v_edge = V::set(in.height - 0.5);
   const std::size_t done = count - count % L;
   for (std::size_t i = 0; i < done; i += L) {
     D x, y;
     V::load_points(xy + 2 * i, x, y);
-    const D X = V::add(V::add(V::mul(a0, x), V::mul(a1, y)), a2);
-    const D Y = V::add(V::add(V::mul(a3, x), V::mul(a4, y)), a5);
-    const D Z = V::add(V::add(V::mul(a6, x), V::mul(a7, y)), a8);
-    const M front = V::gt(Z, min_depth);
-    const D inv = V::div(one, V::select(front, Z, one));
-    const D xn = V::mul(X, inv), yn = V::mul(Y, inv);
-    const D r2 = V::add(V::mul(xn, xn), V::mul(yn, yn));
-    const D radial = V::add(one, V::mul(r2, V::add(k1, V::mul(r2, V::add(k2, V::mul(r2, k3))))));
-    const D xnyn2p1 = V::mul(V::mul(two_p1, xn), yn);
-    const D xnyn2p2 = V::mul(V::mul(two_p2, xn), yn);
-    const D xd = V::add(V::add(V::mul(xn, radial), xnyn2p1), V::mul(p2, V::add(r2, V::mul(V::mul(two, xn), xn))));
-    const D yd = V::add(V::add(V::mul(yn, radial), V::mul(p1, V::add(r2, V::mul(V::mul(two, yn), yn)))), xnyn2p2);
-    const D pu = V::add(V::mul(fx, xd), cx);
-    const D pv = V::add(V::mul(fy, yd), cy);
+    D pu, pv;
+    M front, in_fov;
+    projector.project(x, y, pu, pv, front, in_fov);
     const M columns = V::both(V::ge(pu, lo_edge), V::lt(pu, u_edge));
     const M rows = V::both(V::ge(pv, lo_edge), V::lt(pv, v_edge));
     const M finite = V::both(V::lt(V::abs(x), infinity), V::lt(V::abs(y), infinity));
-    const M inside = V::both(V::both(finite, V::both(front, V::le(r2, fov))), V::both(columns, rows));
+    const M inside = V::both(V::both(finite, V::both(front, in_fov)), V::both(columns, rows));
     V::storeu(flags + i, V::select(inside, one, zero));
   }
   return done;
