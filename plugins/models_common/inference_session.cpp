@@ -16,7 +16,7 @@ void add_backend_parameters(ParameterSchema& s) {
   s.add_enum("backend", "auto", {"auto", "opencv", "torch"},
              "Inference back end: opencv = the ONNX file through OpenCV DNN; torch = its TorchScript twin "
              "(model.onnx -> model.torchscript) through libtorch, faster for every network here; auto = torch where "
-             "this build has libtorch, else opencv (docs/models.md, \"Inference back ends\")");
+             "this build has libtorch and the twin exists, else opencv (docs/models.md, \"Inference back ends\")");
   s.add_int("torch_threads", 1,
             "libtorch intra-op threads for the torch back end (process-wide; measured: 1 is fastest on 2 cores)")
       .range(1, 256);
@@ -30,12 +30,18 @@ bool torch_backend_available() {
 #endif
 }
 
-Backend default_backend() { return torch_backend_available() ? Backend::kTorch : Backend::kOpenCv; }
+Backend resolve_backend(Backend backend, const std::string& onnx_path) {
+  if (backend != Backend::kAuto) return backend;
+  std::error_code ec;
+  return torch_backend_available() && std::filesystem::is_regular_file(torchscript_path(onnx_path), ec)
+             ? Backend::kTorch
+             : Backend::kOpenCv;
+}
 
 BackendOptions backend_options(const Parameters& p) {
   BackendOptions o;
   const std::string& asked = p.get_enum("backend");
-  o.backend = asked == "auto" ? default_backend() : asked == "torch" ? Backend::kTorch : Backend::kOpenCv;
+  o.backend = asked == "auto" ? Backend::kAuto : asked == "torch" ? Backend::kTorch : Backend::kOpenCv;
   o.torch_threads = static_cast<int>(p.get_int("torch_threads"));
   if (o.backend == Backend::kTorch && !torch_backend_available())
     p.fail("backend",
@@ -50,7 +56,8 @@ std::string torchscript_path(const std::string& onnx_path) {
 
 std::unique_ptr<InferenceSession> open_session(const std::string& onnx_path, ModelSpec spec,
                                                const BackendOptions& options) {
-  if (options.backend == Backend::kOpenCv) return std::make_unique<OnnxSession>(onnx_path, std::move(spec));
+  if (resolve_backend(options.backend, onnx_path) == Backend::kOpenCv)
+    return std::make_unique<OnnxSession>(onnx_path, std::move(spec));
 #ifdef SAFERPATH_HAVE_TORCH
   return std::make_unique<TorchSession>(torchscript_path(onnx_path), std::move(spec), options.torch_threads);
 #else

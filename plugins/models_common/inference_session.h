@@ -23,7 +23,11 @@ struct ModelSpec {
   std::vector<TensorDecl> outputs;
 };
 
-enum class Backend { kOpenCv, kTorch };
+enum class Backend {
+  kAuto,    // torch where this build has it and the network's TorchScript twin exists, else opencv
+  kOpenCv,  // the ONNX file through OpenCV DNN
+  kTorch,   // the TorchScript twin through libtorch
+};
 
 struct BackendOptions {
   Backend backend = Backend::kOpenCv;
@@ -33,15 +37,16 @@ struct BackendOptions {
 // `backend` (auto | opencv | torch, default auto) and `torch_threads`, with the learned plugins'
 // common descriptions.
 void add_backend_parameters(ParameterSchema& schema);
-// The options those parameters give: auto is torch where this build has it, else opencv. Fails
-// on `backend` ("torch" in a build without libtorch: the message names the package to install).
+// The options those parameters give (auto stays kAuto: resolve_backend() decides per file).
+// Fails on `backend` ("torch" in a build without libtorch: the message names the package).
 BackendOptions backend_options(const Parameters& parameters);
 
 // True when this build has the `torch` back end.
 bool torch_backend_available();
 
-// What `backend: auto` resolves to in this build: torch where available, else opencv.
-Backend default_backend();
+// The back end that runs the network `onnx_path`: `backend` itself, or for kAuto kTorch where
+// this build has it and torchscript_path(onnx_path) is a file, else kOpenCv.
+Backend resolve_backend(Backend backend, const std::string& onnx_path);
 
 // The TorchScript file the `torch` back end reads for an ONNX file: the same path with the
 // extension .torchscript (model.onnx -> model.torchscript).
@@ -70,8 +75,8 @@ class InferenceSession {
   virtual const std::vector<cv::Mat>& forward() = 0;
 };
 
-// Opens `onnx_path` on the chosen back end: the ONNX file itself for `opencv`,
-// torchscript_path(onnx_path) for `torch`. Throws std::runtime_error as the back end's session
+// Opens `onnx_path` on resolve_backend(options.backend, onnx_path): the ONNX file itself for
+// `opencv`, torchscript_path(onnx_path) for `torch`. Throws std::runtime_error as the back end's session
 // does (a missing file names the tool that exports it), or when `torch` is not built.
 std::unique_ptr<InferenceSession> open_session(const std::string& onnx_path, ModelSpec spec,
                                                const BackendOptions& options);

@@ -4,6 +4,7 @@
 // DDPM run with the golden noise) and Depth-Anything-V2.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
@@ -59,6 +60,14 @@ bool not_built(models::Backend backend) {
   return backend == models::Backend::kTorch && !models::torch_backend_available();
 }
 
+// True for a torch case of a shipped sim model whose twin has not been derived: models/sim's
+// twins come from best.pt, which only a training run's folder has (docs/models.md, "Inference
+// back ends"); the fixtures' twins are committed and always run.
+bool no_sim_twin(const GoldenModel& m, const std::string& onnx) {
+  return m.backend == models::Backend::kTorch && std::string(m.set) == "sim" &&
+         !std::filesystem::exists(models::torchscript_path(onnx));
+}
+
 constexpr models::Backend kTorch = models::Backend::kTorch;
 
 class WaypointGolden : public ::testing::TestWithParam<GoldenModel> {};
@@ -66,6 +75,9 @@ class WaypointGolden : public ::testing::TestWithParam<GoldenModel> {};
 TEST_P(WaypointGolden, DistanceAndRawActionsMatch) {
   if (not_built(GetParam().backend)) GTEST_SKIP() << "this build has no libtorch back end";
   const std::string root = GetParam().root();
+  if (no_sim_twin(GetParam(), root + GetParam().name + "/model.onnx"))
+    GTEST_SKIP() << "no TorchScript twin of models/sim/" << GetParam().name
+                 << " (tools/export_torchscript.py needs best.pt)";
   const nlohmann::json g = test::golden_in(root, GetParam().name);
   const cv::Size size(g["model"]["image_size"][0], g["model"]["image_size"][1]);
   const std::size_t context = g["model"]["context_size"], steps = g["model"]["len_traj_pred"];
@@ -109,6 +121,9 @@ class NomadGolden : public ::testing::TestWithParam<GoldenModel> {};
 TEST_P(NomadGolden, EncoderDistanceUnetAndAWholeDdpmRunMatch) {
   if (not_built(GetParam().backend)) GTEST_SKIP() << "this build has no libtorch back end";
   const std::string root = GetParam().root();
+  if (no_sim_twin(GetParam(), root + GetParam().name + "/encoder.onnx"))
+    GTEST_SKIP() << "no TorchScript twin of models/sim/" << GetParam().name
+                 << " (tools/export_torchscript.py needs best.pt)";
   const nlohmann::json g = test::golden_in(root, GetParam().name);
   const nlohmann::json& m = g["model"];
   nomad::NomadShape shape;

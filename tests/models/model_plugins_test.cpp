@@ -152,7 +152,7 @@ TEST_P(WaypointPlugins, OnTheFixtureTopomapTheSubgoalsPredictionIsReturnedAndRes
   const std::size_t subgoal = std::stoul(out.message.substr(at + 8));
   ASSERT_LT(subgoal, 5u);
   // The network run by hand on the same context against that node.
-  models::WaypointNetwork net(model, {85, 64}, 5, 5, {models::default_backend(), 1});  // what `auto` runs
+  models::WaypointNetwork net(model, {85, 64}, 5, 5, {models::Backend::kAuto, 1});  // what the plugin's `auto` runs
   std::vector<cv::Mat> planes;
   for (const auto& f : g["inputs"]["frames"])
     planes.push_back(models::image_planes(test::fixture_rgb(f), {85, 64}, models::Resize::kArea));
@@ -184,7 +184,7 @@ TEST_F(ModelPlugins, NomadSamplesAreTheSeededDdpmRunInMetres) {
 
   // The same computation by hand: encoder on the goal (mask 0), DDPM with the frame's derived
   // noise stream, ACTION_STATS, cumulative sum, x 0.5 m.
-  nomad::NomadModel model(model_fixture("nomad"), nomad::NomadShape{}, 10, {models::default_backend(), 1});
+  nomad::NomadModel model(model_fixture("nomad"), nomad::NomadShape{}, 10, {models::Backend::kAuto, 1});
   std::vector<cv::Mat> planes;
   for (const auto& f : g["inputs"]["frames"])
     planes.push_back(models::image_planes(test::fixture_rgb(f), {96, 96}, models::Resize::kArea));
@@ -258,18 +258,19 @@ TEST_F(ModelPlugins, DepthAnythingGivesTheGoldenNormalisedDepthAtTheFrameSize) {
 // The opencv back end's messages (the torch back end's: below).
 TEST_F(ModelPlugins, MissingModelFilesNameThePathAndTheExportTool) {
   const std::string missing = (goal_map_ / "absent" / "model.onnx").string();
-  const std::string e =
-      error_of<GuidanceSource>("{plugin: gnm, backend: opencv, model: " + missing + ", topomap: " + goal_map_.string() + "}");
+  const std::string e = error_of<GuidanceSource>("{plugin: gnm, backend: opencv, model: " + missing +
+                                                 ", topomap: " + goal_map_.string() + "}");
   EXPECT_NE(
       e.find("model file not found: " + missing + " \u2014 export it with tools/export_onnx.py (see docs/models.md)"),
       std::string::npos)
       << e;
   EXPECT_NE(e.find("failed to construct for 'guidance'"), std::string::npos) << e;
-  const std::string n =
-      error_of<GuidanceSource>("{plugin: nomad, backend: opencv, model_dir: " + goal_map_.string() + ", mode: explore}");
+  const std::string n = error_of<GuidanceSource>("{plugin: nomad, backend: opencv, model_dir: " + goal_map_.string() +
+                                                 ", mode: explore}");
   EXPECT_NE(n.find("model file not found: " + (goal_map_ / "encoder.onnx").string()), std::string::npos) << n;
   robot_.camera = CameraModel({60.0, 60.0, 41.5, 31.5, {}, 84, 64}, {0.5, 0.0, 0.0, 0.0});
-  const std::string d = error_of<DepthEstimator>("{plugin: depth_anything_v2, backend: opencv, model: " + missing + "}");
+  const std::string d =
+      error_of<DepthEstimator>("{plugin: depth_anything_v2, backend: opencv, model: " + missing + "}");
   EXPECT_NE(d.find("model file not found: " + missing), std::string::npos) << d;
 }
 
@@ -304,13 +305,13 @@ TEST_F(ModelPlugins, WrongNamesShapesAndNonOnnxFilesSayWhatWasExpectedAndFound) 
       << e;
   // A graph for another input size than the camera needs: a configuration error at input_size.
   robot_.camera = CameraModel({50.0, 50.0, 47.5, 47.5, {}, 96, 96}, {0.5, 0.0, 0.0, 0.0});
-  e = error_of<DepthEstimator>("{plugin: depth_anything_v2, backend: opencv, model: " + model_fixture("depth_anything_v2/model.onnx") +
-                               ", input_size: 56}");
+  e = error_of<DepthEstimator>("{plugin: depth_anything_v2, backend: opencv, model: " +
+                               model_fixture("depth_anything_v2/model.onnx") + ", input_size: 56}");
   EXPECT_NE(e.find("input_size"), std::string::npos) << e;
   EXPECT_NE(e.find("takes 70x56 images, but input_size 56 for 96x96 camera frames needs 56x56"), std::string::npos)
       << e;
-  e = error_of<DepthEstimator>("{plugin: depth_anything_v2, backend: opencv, model: " + model_fixture("depth_anything_v2/model.onnx") +
-                               ", input_size: 50}");
+  e = error_of<DepthEstimator>("{plugin: depth_anything_v2, backend: opencv, model: " +
+                               model_fixture("depth_anything_v2/model.onnx") + ", input_size: 50}");
   EXPECT_NE(e.find("must be a multiple of 14"), std::string::npos) << e;
 }
 
@@ -327,6 +328,13 @@ TEST_F(ModelPlugins, TorchBackEndErrorsNameTheFileTheToolAndTheInterface) {
   const fs::path alone = goal_map_ / "onnx_only";
   fs::create_directories(alone);
   fs::copy_file(model_fixture("gnm/model.onnx"), alone / "model.onnx", fs::copy_options::overwrite_existing);
+  // `auto` takes the twin where there is one, and the ONNX graph where there is none.
+  EXPECT_EQ(
+      models::WaypointNetwork(model_fixture("gnm/model.onnx"), {85, 64}, 5, 5, {models::Backend::kAuto, 1}).path(),
+      models::torchscript_path(model_fixture("gnm/model.onnx")));
+  EXPECT_EQ(
+      models::WaypointNetwork((alone / "model.onnx").string(), {85, 64}, 5, 5, {models::Backend::kAuto, 1}).path(),
+      (alone / "model.onnx").string());
   std::string e = error_of<GuidanceSource>("{plugin: gnm, model: " + (alone / "model.onnx").string() + topomap);
   EXPECT_NE(e.find("model file not found: " + (alone / "model.torchscript").string() +
                    " \u2014 export it with tools/export_onnx.py (which writes it beside the ONNX graph)"),
