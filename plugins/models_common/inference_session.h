@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -57,12 +58,14 @@ std::string torchscript_path(const std::string& onnx_path);
 class InferenceSession {
  public:
   virtual ~InferenceSession();
+  InferenceSession(const InferenceSession&) = delete;  // one network, one owner
+  InferenceSession& operator=(const InferenceSession&) = delete;
 
   // The file it was loaded from.
-  virtual const std::string& path() const = 0;
+  const std::string& path() const { return path_; }
   // The resolved shape of input / output `index` (spec order).
-  virtual const std::vector<std::int64_t>& input_shape(std::size_t index) const = 0;
-  virtual const std::vector<std::int64_t>& output_shape(std::size_t index) const = 0;
+  const std::vector<std::int64_t>& input_shape(std::size_t index) const { return spec_.inputs.at(index).shape; }
+  const std::vector<std::int64_t>& output_shape(std::size_t index) const { return spec_.outputs.at(index).shape; }
 
   // Sets input `index` (spec order): a CV_32F blob whose shape equals input_shape(index)
   // (a continuous blob with the same element count is reshaped). The data is copied. Throws
@@ -73,6 +76,12 @@ class InferenceSession {
   // output_shape(i), owned by the session until the next forward(). Throws std::runtime_error
   // (naming the file) when the back end fails or an input was never set.
   virtual const std::vector<cv::Mat>& forward() = 0;
+
+ protected:
+  InferenceSession(std::string path, ModelSpec spec) : path_(std::move(path)), spec_(std::move(spec)) {}
+
+  std::string path_;
+  ModelSpec spec_;  // wildcards resolved by the back end at load
 };
 
 // Opens `onnx_path` on resolve_backend(options.backend, onnx_path): the ONNX file itself for

@@ -34,7 +34,7 @@ std::string names_of(const std::vector<TensorDecl>& tensors) {
 
 }  // namespace
 
-OnnxSession::OnnxSession(const std::string& path, ModelSpec spec) : path_(path), spec_(std::move(spec)) {
+OnnxSession::OnnxSession(const std::string& path, ModelSpec spec) : InferenceSession(path, std::move(spec)) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path_, ec)) throw std::runtime_error(model_not_found_message(path_));
   const std::string bytes = read_file(path_);

@@ -31,16 +31,7 @@ namespace saferpath::models {
 class OnnxSession final : public InferenceSession {
  public:
   OnnxSession(const std::string& path, ModelSpec spec);
-  OnnxSession(const OnnxSession&) = delete;  // one network, one owner
-  OnnxSession& operator=(const OnnxSession&) = delete;
 
-  const std::string& path() const override { return path_; }
-  const std::vector<std::int64_t>& input_shape(std::size_t index) const override {
-    return spec_.inputs.at(index).shape;
-  }
-  const std::vector<std::int64_t>& output_shape(std::size_t index) const override {
-    return spec_.outputs.at(index).shape;
-  }
   // OpenCV copies the blob at setInput.
   void set_input(std::size_t index, const cv::Mat& blob) override;
   // Errors carry OpenCV's message.
@@ -50,8 +41,6 @@ class OnnxSession final : public InferenceSession {
   void check_declared(const GraphInterface& declared);
   void dry_forward();
 
-  std::string path_;
-  ModelSpec spec_;
   cv::dnn::Net net_;
   std::vector<cv::String> output_names_;
   std::vector<bool> input_set_;

@@ -4,9 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include <dlfcn.h>
-
 #include <ATen/Parallel.h>
+#include <dlfcn.h>
 #include <nlohmann/json.hpp>
 #include <torch/script.h>
 
@@ -61,8 +60,7 @@ std::vector<std::size_t> positions(const std::string& path, const char* what, st
 // other. Its thread count follows the session's where the symbol is there (process-wide).
 void set_blas_threads(int threads) {
   using SetThreads = void (*)(int);
-  if (void* symbol = dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))
-    reinterpret_cast<SetThreads>(symbol)(threads);
+  if (void* symbol = dlsym(RTLD_DEFAULT, "openblas_set_num_threads")) reinterpret_cast<SetThreads>(symbol)(threads);
 }
 
 cv::Mat to_blob(const at::Tensor& tensor) {
@@ -77,7 +75,7 @@ cv::Mat to_blob(const at::Tensor& tensor) {
 }  // namespace
 
 TorchSession::TorchSession(const std::string& path, ModelSpec spec, int threads)
-    : path_(path), spec_(std::move(spec)), threads_(threads), module_(std::make_unique<Module>()) {
+    : InferenceSession(path, std::move(spec)), threads_(threads), module_(std::make_unique<Module>()) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path_, ec))
     throw std::runtime_error("model file not found: " + path_ +
@@ -132,18 +130,16 @@ void TorchSession::set_input(std::size_t index, const cv::Mat& blob) {
   if (have != want.shape && (element_count(have) != element_count(want.shape) || !blob.isContinuous()))
     throw std::invalid_argument(path_ + ": input " + want.name + ": expected " + describe(want) + ", given " +
                                 describe(TensorDecl{want.name, have}));
-  inputs_[input_position_[index]] = blob.clone();  // clone() is continuous
+  inputs_[index] = blob.clone();  // clone() is continuous
 }
 
 const std::vector<cv::Mat>& TorchSession::forward() {
-  std::vector<torch::jit::IValue> arguments;
-  for (std::size_t position = 0; position < inputs_.size(); ++position) {
-    cv::Mat& in = inputs_[position];
-    std::size_t spec_index = 0;
-    while (input_position_[spec_index] != position) ++spec_index;
-    if (in.empty()) throw std::runtime_error(path_ + ": input " + spec_.inputs[spec_index].name + " was not set");
+  std::vector<torch::jit::IValue> arguments(inputs_.size());
+  for (std::size_t i = 0; i < inputs_.size(); ++i) {
+    cv::Mat& in = inputs_[i];
+    if (in.empty()) throw std::runtime_error(path_ + ": input " + spec_.inputs[i].name + " was not set");
     // A view of the session's own copy: the tensor lives no longer than this call.
-    arguments.emplace_back(torch::from_blob(in.ptr<float>(), spec_.inputs[spec_index].shape, at::kFloat));
+    arguments[input_position_[i]] = torch::from_blob(in.ptr<float>(), spec_.inputs[i].shape, at::kFloat);
   }
   if (at::get_num_threads() != threads_) at::set_num_threads(threads_);
   std::vector<at::Tensor> returned;

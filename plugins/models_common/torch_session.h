@@ -34,29 +34,17 @@ class TorchSession final : public InferenceSession {
  public:
   TorchSession(const std::string& path, ModelSpec spec, int threads);
   ~TorchSession() override;
-  TorchSession(const TorchSession&) = delete;
-  TorchSession& operator=(const TorchSession&) = delete;
-
-  const std::string& path() const override { return path_; }
-  const std::vector<std::int64_t>& input_shape(std::size_t index) const override {
-    return spec_.inputs.at(index).shape;
-  }
-  const std::vector<std::int64_t>& output_shape(std::size_t index) const override {
-    return spec_.outputs.at(index).shape;
-  }
   void set_input(std::size_t index, const cv::Mat& blob) override;
   const std::vector<cv::Mat>& forward() override;
 
  private:
   struct Module;  // the libtorch objects, kept out of this header
 
-  std::string path_;
-  ModelSpec spec_;
   int threads_;
   std::unique_ptr<Module> module_;
   std::vector<std::size_t> input_position_;   // spec input i -> call position
   std::vector<std::size_t> output_position_;  // spec output i -> return position
-  std::vector<cv::Mat> inputs_;               // by call position; empty = not set
+  std::vector<cv::Mat> inputs_;               // by spec order; empty = not set
   std::vector<cv::Mat> outputs_;              // by spec order
 };
 
