@@ -17,6 +17,7 @@ add_library(saferpath_core SHARED
   src/pipeline.cpp
   src/pipeline_document.cpp
   src/plugin_registry.cpp
+  src/elf_check.cpp
   src/random.cpp
   src/robot_description.cpp
   src/score_field.cpp

@@ -3,6 +3,7 @@
 // problems to stderr.
 
 #include "arguments.h"
+#include "saferpath/plugin_registry.h"
 
 namespace saferpath::cli {
 
@@ -16,5 +17,10 @@ int run(const Arguments& args);
 int replay(const Arguments& args);
 int topomap_record(const Arguments& args);
 int dataset_generate(const Arguments& args);
+
+// The one rule for plugin libraries that failed to load (docs/cli.md, "Exit codes"): every
+// command carries on with the libraries that loaded (each failure was printed as it happened),
+// and a command that would exit with `code` 0 says how many failed and exits 3 instead.
+int with_load_failures(const PluginRegistry& registry, int code);
 
 }  // namespace saferpath::cli

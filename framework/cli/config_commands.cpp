@@ -31,14 +31,14 @@ int validate(const Arguments& args) {
     std::cout << file << ": valid experiment '" << doc.spec.name << "'; " << doc.spec.trials << " trials; methods:";
     for (const experiment::MethodSpec& m : doc.spec.methods) std::cout << " " << m.name;
     std::cout << "\n";
-    return kExitOk;
+    return with_load_failures(registry, kExitOk);
   }
   const PipelineDocument doc = load_pipeline_document(file, args.values("--set"), registry);
   const Parameters& p = doc.parameters.get_section("pipeline");
   std::cout << file << ": valid; robot " << doc.robot.name << "; pipeline " << p.get_plugin("guidance").plugin
             << " -> " << p.get_plugin("mapper").plugin << " -> " << p.get_plugin("refiner").plugin << " -> "
             << p.get_plugin("supervisor").plugin << " -> " << p.get_plugin("tracker").plugin << "\n";
-  return kExitOk;
+  return with_load_failures(registry, kExitOk);
 }
 
 int config_dump(const Arguments& args) {
@@ -49,7 +49,7 @@ int config_dump(const Arguments& args) {
                           : load_pipeline_document(file, args.values("--set"), registry).parameters;
   std::cout << "# resolved from " << file << " (extends expanded, overrides applied, defaults filled)\n"
             << to_yaml(to_config_node(resolved));
-  return kExitOk;
+  return with_load_failures(registry, kExitOk);
 }
 
 }  // namespace saferpath::cli

@@ -19,7 +19,7 @@ int dataset_generate(const Arguments& args) {
   const experiment::DatasetResult r = experiment::generate_dataset(spec, registry, args.value("--out"), std::cerr);
   std::cout << "dataset: " << args.value("--out") << " (" << r.written << " trajectories written, " << r.resumed
             << " kept from an earlier run, " << r.rejected << " given up)\n";
-  return kExitOk;
+  return with_load_failures(registry, kExitOk);
 }
 
 }  // namespace saferpath::cli

@@ -65,7 +65,7 @@ int dry_run(const Arguments& args) {
   }
   std::printf("\nfinal pose (%.3f, %.3f, %.3f) after %.2f s; %d frame(s) with a failed stage\n", state.pose.x,
               state.pose.y, state.pose.theta, state.time, failures);
-  return kExitOk;
+  return with_load_failures(registry, kExitOk);
 }
 
 }  // namespace saferpath::cli

@@ -20,6 +20,14 @@ PluginRegistry load_registry() {
 
 }  // namespace
 
+int with_load_failures(const PluginRegistry& registry, int code) {
+  const std::size_t n = registry.failures().size();
+  if (n == 0 || code != kExitOk) return code;
+  std::cerr << "saferpath: " << n << " plugin librar" << (n == 1 ? "y" : "ies")
+            << " on the plugin path failed to load (see above); exit code 3\n";
+  return kExitPluginError;
+}
+
 int plugins_list(const Arguments&) {
   const PluginRegistry registry = load_registry();
   for (InterfaceKind kind : kAllInterfaceKinds) {
@@ -35,12 +43,7 @@ int plugins_list(const Arguments&) {
   for (const LibraryInfo& l : registry.libraries())
     std::cout << "  " << l.path << "  (framework " << l.framework_version << ", ABI " << l.abi_major << "."
               << l.abi_minor << ")\n";
-  if (!registry.failures().empty()) {
-    std::cerr << registry.failures().size() << " plugin librar" << (registry.failures().size() == 1 ? "y" : "ies")
-              << " failed to load (see above)\n";
-    return kExitPluginError;
-  }
-  return kExitOk;
+  return with_load_failures(registry, kExitOk);
 }
 
 int plugins_describe(const Arguments& args) {
@@ -72,13 +75,13 @@ int plugins_describe(const Arguments& args) {
     std::cerr << "saferpath: " << message << " (see `saferpath plugins list`)\n";
     return kExitPluginError;
   }
-  return kExitOk;
+  return with_load_failures(registry, kExitOk);
 }
 
 int config_reference(const Arguments&) {
   const PluginRegistry registry = load_registry();
   std::cout << configuration_reference(registry);
-  return registry.failures().empty() ? kExitOk : kExitPluginError;
+  return with_load_failures(registry, kExitOk);
 }
 
 }  // namespace saferpath::cli

@@ -138,7 +138,7 @@ int replay(const Arguments& args) {
   }
   std::printf("\n%d frame(s) with a failed stage; wrote %s (frame_*.png, frames.csv%s)\n", failures,
               out.string().c_str(), video ? ", replay.avi" : "");
-  return kExitOk;
+  return with_load_failures(registry, kExitOk);
 }
 
 }  // namespace saferpath::cli

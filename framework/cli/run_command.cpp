@@ -39,7 +39,7 @@ int run(const Arguments& args) {
   std::cout << experiment::summary_markdown(doc.spec, r.summaries) << "\n"
             << "results: " << options.out_dir << " (" << r.trials_run << " trials run, " << r.trials_resumed
             << " resumed)\n";
-  return kExitOk;
+  return with_load_failures(registry, kExitOk);
 }
 
 }  // namespace saferpath::cli

@@ -28,7 +28,7 @@ int topomap_record(const Arguments& args) {
                                                                    args.value("--out"));
   std::cout << "topomap: " << r.folder << " (" << r.nodes << " nodes, " << r.path_length << " m driven, trial "
             << trial << ", key " << r.key << ")\n";
-  return kExitOk;
+  return with_load_failures(registry, kExitOk);
 }
 
 }  // namespace saferpath::cli

@@ -74,6 +74,12 @@ ParameterSchema experiment_schema() {
                    "create_topomap.py)");
   topomap.add_double("spacing", 0.5, "Travel between nodes (every: distance)").unit("m").range(0.01, 100.0);
   topomap.add_double("period", 1.0, "Time between nodes (every: time)").unit("s").range(0.01, 3600.0);
+  topomap.add_double("goal_tolerance", 0.3,
+                     "The recorder's success radius; not set = the mission's goal_tolerance. The goal node is the "
+                     "last frame before the recorder stops, so a smaller radius puts it nearer the goal")
+      .unit("m")
+      .range(0.01, 10.0)
+      .optional();
 
   ParameterSchema outputs;
   outputs.add_bool("paths_figure", true, "Top-down map of every method's trials (paths_<method>.png)");
@@ -175,6 +181,7 @@ ExperimentDocument load_experiment(const std::string& path, const std::vector<st
     s.topomap.every = t.get_enum("every") == "time" ? TopomapSpec::Every::kTime : TopomapSpec::Every::kDistance;
     s.topomap.spacing = t.get_double("spacing");
     s.topomap.period = t.get_double("period");
+    if (t.has("goal_tolerance")) s.topomap.goal_tolerance = t.get_double("goal_tolerance");
   }
   if (s.methods.empty()) p.fail("methods", "must name at least one method");
   doc.log_level = parse_log_level(p.get_enum("log_level"));

@@ -73,6 +73,8 @@ std::string topomap_key(const ExperimentSpec& spec, const TopomapSpec& topomap, 
     << ' ' << spec.control_rate << ' ' << spec.physics_rate << ' ' << spec.time_limit << "\nnodes "
     << static_cast<int>(topomap.every) << ' ' << topomap.spacing << ' ' << topomap.period << "\nrecorder\n"
     << topomap.recorder_yaml;
+  // Only a set recorder radius enters the key, so maps recorded before the key existed keep theirs.
+  if (topomap.goal_tolerance > 0.0) o << "\nrecorder goal tolerance " << topomap.goal_tolerance;
   std::ostringstream hex;
   hex << std::hex << std::setw(16) << std::setfill('0') << derive_seed(0, o.str());
   return hex.str();
@@ -85,6 +87,7 @@ RecordedTopomap record_topomap(const ExperimentSpec& spec, const TopomapSpec& to
   shared->index = index;
   shared->world = prior_layer_world(full->world);
   auto mission = std::make_shared<MissionContext>(*full->mission);
+  if (topomap.goal_tolerance > 0.0) mission->goal_tolerance = topomap.goal_tolerance;
   mission->prior = std::make_shared<sim::WorldPriorMap>(shared->world);
   mission->topomap.clear();
   shared->mission = std::move(mission);
@@ -92,6 +95,7 @@ RecordedTopomap record_topomap(const ExperimentSpec& spec, const TopomapSpec& to
 
   ExperimentSpec recording = spec;
   recording.methods = {topomap.recorder};
+  if (topomap.goal_tolerance > 0.0) recording.goal_tolerance = topomap.goal_tolerance;
   recording.methods[0].latency = sim::LatencyModel{};  // commands take effect at once
   recording.has_topomap = false;
 
@@ -159,7 +163,8 @@ RecordedTopomap record_topomap(const ExperimentSpec& spec, const TopomapSpec& to
                          {"path_length", r.path_length},
                          {"every", topomap.every == TopomapSpec::Every::kTime ? "time" : "distance"},
                          {"spacing", topomap.spacing},
-                         {"period", topomap.period}};
+                         {"period", topomap.period},
+                         {"goal_tolerance", topomap.goal_tolerance > 0.0 ? topomap.goal_tolerance : spec.goal_tolerance}};
   write_text_file(staging / "topomap.json", info.dump(2) + "\n");
   fs::remove_all(target, ec);
   if (!target.parent_path().empty()) fs::create_directories(target.parent_path());

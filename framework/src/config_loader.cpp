@@ -87,6 +87,12 @@ class Resolver {
       throw error_at(referrer ? *referrer : SourceLocation{path, 0, 0}, referrer ? kExtendsKey : "",
                      path, why);
     }
+    // Before parsing: yaml-cpp takes about a minute and gigabytes for a 50 MB file.
+    const std::uintmax_t size = fs::is_regular_file(path, ec) ? fs::file_size(path, ec) : 0;
+    if (!ec && size > kMaxConfigFileBytes)
+      throw error_at(referrer ? *referrer : SourceLocation{path, 0, 0}, referrer ? kExtendsKey : "", path,
+                     "the file has " + std::to_string(size) + " bytes, more than the " +
+                         std::to_string(kMaxConfigFileBytes) + " a configuration file may have");
     std::stringstream buffer;
     buffer << in.rdbuf();
     return load_text(buffer.str(), path, fs::path(path).parent_path().string(), id);

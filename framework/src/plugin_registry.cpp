@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "elf_check.h"
 #include "saferpath/config_validation.h"
 #include "saferpath/random.h"
 
@@ -52,6 +53,13 @@ void PluginRegistry::load_library(const std::string& path) {
   const std::string real = fs::exists(path, ec) ? fs::canonical(path, ec).string() : path;
   if (std::find(loaded_real_paths_.begin(), loaded_real_paths_.end(), real) != loaded_real_paths_.end()) return;
 
+  // A truncated or foreign file would fault inside dlopen (SIGBUS) instead of failing there.
+  if (fs::is_regular_file(path, ec)) {
+    const std::string problem = detail::elf_problem(path);
+    if (!problem.empty())
+      throw PluginLoadError(PluginLoadError::Reason::kBroken, path,
+                            "broken plugin library " + path + ": " + problem + "; rebuild it or remove it from the plugin path");
+  }
   dlerror();
   // Never dlclose'd: schemas, factories and objects of the library stay valid for the process.
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);

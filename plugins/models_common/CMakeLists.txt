@@ -10,6 +10,7 @@ add_library(saferpath_models_common STATIC
   context_queue.cpp
   topological_map.cpp
   topomap_navigator.cpp
+  odometry_localisation.cpp
   action_decoding.cpp
   navigation_parameters.cpp
   waypoint_network.cpp

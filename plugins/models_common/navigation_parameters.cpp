@@ -26,6 +26,17 @@ void add_topomap_parameters(ParameterSchema& s) {
              "Folder of the topological map's goal images 0.png ... N.png (node order); not set = the "
              "topomap the experiment recorded for the trial (its `topomap:` section)")
       .optional();
+  s.add_enum("localisation", "visual", {"visual", "odometry"},
+             "How the closest node is found: visual = the network's predicted temporal distance to each node of the "
+             "window (upstream); odometry = the metric distance from the robot's odometry to the pose each node was "
+             "recorded at (the topomap's odom.csv): progress along the route the nodes trace, the subgoal "
+             "subgoal_lookahead ahead; the robot starts at node 0; one network pass per frame instead of one per "
+             "window node");
+  s.add_double("subgoal_lookahead", 1.0,
+               "localisation odometry: metres of route from the robot's progress to the subgoal (the first node at "
+               "least this far along the route)")
+      .unit("m")
+      .range(0.0, 100.0);
   s.add_int("radius", 4, "r: nodes searched around the closest node, [closest - r, closest + r + 1]").range(0, 1000);
   s.add_double("close_threshold", 3.0,
                "A node this near is reached, aim at the next (temporal steps; NoMaD: d < threshold, GNM/ViNT: d <= "
@@ -51,6 +62,26 @@ TopomapSettings topomap_settings(const Parameters& p) {
   t.goal_node = p.get_int("goal_node");
   t.goal_threshold = p.get_double("goal_threshold");
   return t;
+}
+
+std::unique_ptr<OdometryNavigator> odometry_navigator(const Parameters& p, const TopologicalMap& map,
+                                                      double metres_per_step) {
+  if (p.get_enum("localisation") != "odometry") return nullptr;
+  if (map.poses().empty())
+    p.fail("localisation", "odometry needs the nodes' recorded poses, and the topomap " + map.folder() +
+                               " has no odom.csv (saferpath topomap record writes one)");
+  OdometryNavigatorSettings o;
+  o.radius = static_cast<std::size_t>(p.get_int("radius"));
+  o.goal_node = p.get_int("goal_node");
+  o.lookahead = p.get_double("subgoal_lookahead");
+  const double goal_threshold = p.get_double("goal_threshold");
+  o.goal_distance = goal_threshold < 0.0 ? -1.0 : goal_threshold * metres_per_step;
+  o.metres_per_step = metres_per_step;
+  try {
+    return std::make_unique<OdometryNavigator>(map.poses(), o);
+  } catch (const std::invalid_argument& e) {
+    p.fail("goal_node", std::string(e.what()) + " (topomap " + map.folder() + ")");
+  }
 }
 
 void add_metric_parameters(ParameterSchema& s) {

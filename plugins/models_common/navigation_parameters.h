@@ -2,6 +2,7 @@
 // The parameters the navigation-model plugins share (gnm, vint, nomad): input images and
 // context, the topological map, and the metric conversion of their outputs.
 
+#include <memory>
 #include <string>
 
 #include <opencv2/core/types.hpp>
@@ -9,6 +10,8 @@
 #include "saferpath/mission.h"
 #include "saferpath/parameters.h"
 #include "saferpath/robot_description.h"
+#include "odometry_localisation.h"
+#include "topological_map.h"
 #include "topomap_navigator.h"
 
 namespace saferpath::models {
@@ -25,10 +28,18 @@ struct ModelDefaults {
 void add_input_parameters(ParameterSchema& schema, const ModelDefaults& defaults);
 cv::Size input_size(const Parameters& parameters);
 
-// topomap (a folder; optional: without it the mission's topomap is used), radius,
-// close_threshold, goal_node.
+// topomap (a folder; optional: without it the mission's topomap is used), localisation,
+// radius, close_threshold, goal_node, goal_threshold.
 void add_topomap_parameters(ParameterSchema& schema);
 TopomapSettings topomap_settings(const Parameters& parameters);
+
+// The `localisation` parameter's navigator for `map`: null for `visual` (the TopomapNavigator on
+// the network's distances), an OdometryNavigator over the map's recorded node poses for
+// `odometry` (radius, goal_node, subgoal_lookahead; goal_threshold and the reported distances in
+// steps of `metres_per_step`). Fails on `localisation` (naming the folder) when the map has no
+// odom.csv, on `goal_node` when it is not a node.
+std::unique_ptr<OdometryNavigator> odometry_navigator(const Parameters& parameters, const TopologicalMap& map,
+                                                      double metres_per_step);
 
 // The topomap folder a plugin navigates on: its own `topomap` parameter when set, else the
 // mission's recorded topomap (MissionContext::topomap) when there is one, else empty.

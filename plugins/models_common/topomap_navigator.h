@@ -31,6 +31,7 @@ class RecordingWindow final : public NodeDistanceModel {
 
   std::vector<double> distances(std::size_t first, std::size_t last) override {
     outputs_.clear();
+    first_ = first;
     std::vector<double> out;
     for (std::size_t i = first; i <= last; ++i) {
       outputs_.push_back(evaluate_(i));
@@ -38,12 +39,20 @@ class RecordingWindow final : public NodeDistanceModel {
     }
     return out;
   }
-  // The output for node first + offset of the last distances() call.
-  const Output& output(std::size_t offset) const { return outputs_.at(offset); }
+  // The output for `node`: the last distances() call's when it covered the node, else one new
+  // network pass (the window was localised by another model, e.g. odometry).
+  const Output& output_for(std::size_t node) {
+    if (node >= first_ && node - first_ < outputs_.size()) return outputs_[node - first_];
+    outputs_.clear();
+    first_ = node;
+    outputs_.push_back(evaluate_(node));
+    return outputs_.back();
+  }
 
  private:
   std::function<Output(std::size_t)> evaluate_;
   std::function<double(const Output&)> distance_of_;
+  std::size_t first_ = 0;
   std::vector<Output> outputs_;
 };
 

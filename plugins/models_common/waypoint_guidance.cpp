@@ -48,17 +48,20 @@ WaypointGuidance::WaypointGuidance(const Parameters& p, const PluginContext& con
   } catch (const std::invalid_argument& e) {
     p.fail("goal_node", std::string(e.what()) + " (topomap " + topomap_->folder() + ")");
   }
+  odometry_ = odometry_navigator(p, *topomap_, metric_.scale);
   logger_.info("model ", network_->path(), "; topomap ", topomap_->folder(), " with ", topomap_->size(),
-               " nodes, goal node ", navigator_->goal_node());
+               " nodes, goal node ", navigator_->goal_node(), ", ", odometry_ ? "odometry" : "visual", " localisation");
 }
 
 void WaypointGuidance::reset() {
   queue_.clear();
   navigator_->reset();
+  if (odometry_) odometry_->reset();
 }
 
 Guidance WaypointGuidance::propose(const Observation& observation) {
   Guidance g;
+  if (odometry_ && !odometry_->anchored()) odometry_->anchor(observation.state.pose);
   queue_.push(observation);
   if (!queue_.ready()) {
     g.status = Guidance::Status::kNoGuidance;
@@ -70,8 +73,8 @@ Guidance WaypointGuidance::propose(const Observation& observation) {
   RecordingWindow<WaypointNetwork::Prediction> window(
       [&](std::size_t node) { return network_->predict(stack, node_planes_.at(node)); },
       [](const WaypointNetwork::Prediction& p) { return p.distance; });
-  const TopomapStep step = navigator_->step(window);
-  const WaypointNetwork::Prediction& chosen = window.output(step.subgoal - step.first);
+  const TopomapStep step = odometry_ ? odometry_->step(observation.state.pose) : navigator_->step(window);
+  const WaypointNetwork::Prediction& chosen = window.output_for(step.subgoal);
   g.trajectory =
       to_metric(decode_gnm_vint(chosen.action.data(), network_->waypoints(), heading_), metric_.scale, metric_.dt);
   g.trajectory.capture_pose = observation.state.pose;

@@ -19,8 +19,10 @@
 namespace saferpath::models {
 
 // propose(): pushes the frame into the context queue (kNoGuidance until context + 1 frames
-// are queued); predicts distance and waypoints to every topomap node of the navigator's
-// window (one forward per node); localises with the GNM/ViNT rule; returns the subgoal's
+// are queued); localises with the GNM/ViNT rule on the network's predicted distance to every
+// topomap node of the navigator's window (one forward per node; `localisation: visual`) or on
+// the odometry's distance to the nodes' recorded poses (`odometry`: one forward, for the
+// subgoal); returns the subgoal's
 // waypoints as a metric robot-frame trajectory (origin + `waypoints` poses), goal_reached when
 // the closest node is the goal node.
 // Construction loads and checks the model and the topomap; errors name the file or folder.
@@ -37,6 +39,7 @@ class WaypointGuidance : public GuidanceSource {
   std::unique_ptr<TopologicalMap> topomap_;
   std::vector<cv::Mat> node_planes_;  // preprocessed topomap images
   std::unique_ptr<TopomapNavigator> navigator_;
+  std::unique_ptr<OdometryNavigator> odometry_;  // null: visual localisation
   ContextQueue queue_;
   MetricSettings metric_;
   HeadingSource heading_;

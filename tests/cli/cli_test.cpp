@@ -18,8 +18,10 @@ struct Result {
   std::string output;  // stdout and stderr
 };
 
-Result run(const std::string& arguments) {
-  const std::string command = "env -u SAFERPATH_PLUGIN_PATH '" + std::string(SAFERPATH_CLI) + "' " + arguments + " 2>&1";
+// Runs the command with SAFERPATH_PLUGIN_PATH unset, or set to `plugin_path` when given.
+Result run(const std::string& arguments, const std::string& plugin_path = "") {
+  const std::string env = plugin_path.empty() ? "env -u SAFERPATH_PLUGIN_PATH" : "env SAFERPATH_PLUGIN_PATH='" + plugin_path + "'";
+  const std::string command = env + " '" + std::string(SAFERPATH_CLI) + "' " + arguments + " 2>&1";
   Result r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -98,6 +100,59 @@ TEST(Cli, ConfigDumpIsResolvedAndRevalidates) {
   EXPECT_NE(dump.output.find("lookahead: 3"), std::string::npos);  // a default filled in
   const std::string dumped = write_temp("dumped.yaml", dump.output);
   EXPECT_EQ(run("validate " + dumped).code, 0);
+}
+
+// A plugin folder holding a real plugin library cut to 4 KB (it used to kill every command with
+// SIGBUS inside dlopen).
+std::string folder_with_a_truncated_plugin() {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "saferpath_cli_truncated_plugin";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string real;
+  for (const auto& e : fs::recursive_directory_iterator(SAFERPATH_BUILD_PLUGIN_DIR))
+    if (e.path().extension() == ".so") {
+      real = e.path().string();
+      break;
+    }
+  std::ifstream in(real, std::ios::binary);
+  std::string bytes(4096, '\0');
+  in.read(bytes.data(), 4096);
+  std::ofstream(dir / "libbroken_copy.so", std::ios::binary) << bytes;
+  return dir.string();
+}
+
+TEST(Cli, ABrokenLibraryOnThePluginPathIsNamedAndEveryCommandExitsThreeAfterDoingItsWork) {
+  const std::string dir = folder_with_a_truncated_plugin();
+  const auto with_broken = [&](const std::string& arguments) { return run(arguments, dir); };
+  const std::string minimal = source("configs/pipelines/minimal.yaml");
+  const std::string named = "broken plugin library " + dir + "/libbroken_copy.so: truncated: 4096 bytes";
+  const Result list = with_broken("plugins list");
+  EXPECT_EQ(list.code, 3) << list.output;
+  EXPECT_NE(list.output.find("passthrough"), std::string::npos) << list.output;  // the rest loaded
+  EXPECT_NE(list.output.find(named), std::string::npos) << list.output;
+  const Result validate = with_broken("validate " + minimal);
+  EXPECT_EQ(validate.code, 3) << validate.output;
+  EXPECT_NE(validate.output.find(": valid; robot"), std::string::npos) << validate.output;
+  EXPECT_NE(validate.output.find("1 plugin library on the plugin path failed to load"), std::string::npos)
+      << validate.output;
+  const Result dry = with_broken("dry-run " + minimal + " --frames 2");
+  EXPECT_EQ(dry.code, 3) << dry.output;
+  EXPECT_NE(dry.output.find("frame 1 "), std::string::npos) << dry.output;
+  EXPECT_NE(dry.output.find(named), std::string::npos) << dry.output;
+  const Result dump = with_broken("config dump " + minimal);
+  EXPECT_EQ(dump.code, 3) << dump.output;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, AnOversizedConfigFileIsRefusedBeforeParsing) {
+  std::string big = "# padding\n";
+  while (big.size() <= (1u << 20)) big += "# " + std::string(1000, 'x') + "\n";
+  const std::string file = write_temp("oversized.yaml", big + "pipeline: {}\n");
+  const Result r = run("validate " + file);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("oversized.yaml"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("more than the 1048576 a configuration file may have"), std::string::npos) << r.output;
 }
 
 TEST(Cli, DryRunRunsThePipeline) {

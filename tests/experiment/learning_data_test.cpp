@@ -246,6 +246,40 @@ TEST_F(TempDir, TopomapRecordingIsDeterministicAndSpacedByDistance) {
   EXPECT_NE(topomap_key(doc.spec, doc.spec.topomap, 0, make_trial_world(doc.spec, 0)->world), a.key);
 }
 
+// The last node of a map, from its odom.csv.
+Point2 last_node(const fs::path& folder) {
+  std::istringstream lines(read(folder / "odom.csv"));
+  std::string line, last;
+  while (std::getline(lines, line))
+    if (!line.empty()) last = line;
+  double n, t, x, y;
+  char c;
+  std::istringstream f(last);
+  f >> n >> c >> t >> c >> x >> c >> y;
+  return {x, y};
+}
+
+TEST_F(TempDir, ARecorderGoalToleranceEndsTheMapNearerTheGoalAndOnlyThenEntersTheKey) {
+  const ExperimentDocument doc = load_experiment(topomap_experiment(dir_), {}, registry_);
+  const Logger logger(LogLevel::kOff);
+  TopomapSpec tight = doc.spec.topomap;
+  tight.goal_tolerance = 0.1;
+  const RecordedTopomap a = record_topomap(doc.spec, doc.spec.topomap, 1, registry_, logger, (dir_ / "a").string());
+  const RecordedTopomap b = record_topomap(doc.spec, tight, 1, registry_, logger, (dir_ / "b").string());
+  EXPECT_TRUE(b.reached_goal);
+  const double gap_default = norm(last_node(dir_ / "a") - Point2{10.0, 0.0});
+  const double gap_tight = norm(last_node(dir_ / "b") - Point2{10.0, 0.0});
+  EXPECT_GT(gap_default, 0.3);  // the mission's 0.3 m: the last frame comes before the robot is within it
+  EXPECT_LE(gap_tight, 0.1 + 0.13 + 1e-6);  // within 0.1 m plus one frame's travel
+  EXPECT_NE(a.key, b.key);
+  TopomapSpec unset = doc.spec.topomap;
+  unset.goal_tolerance = 0.0;  // not set: the key of maps recorded before the parameter existed
+  EXPECT_EQ(topomap_key(doc.spec, unset, 1, make_trial_world(doc.spec, 1)->world), a.key);
+  const ExperimentDocument with =
+      load_experiment(topomap_experiment(dir_), {"topomap.goal_tolerance=0.1"}, registry_);
+  EXPECT_DOUBLE_EQ(with.spec.topomap.goal_tolerance, 0.1);
+}
+
 TEST_F(TempDir, ExperimentsRecordEachTrialsTopomapOnceAndTheLearnedGuidanceUsesIt) {
   const ExperimentDocument doc = load_experiment(topomap_experiment(dir_), {}, registry_);
   RunOptions o;

@@ -168,6 +168,44 @@ TEST_P(WaypointPlugins, OnTheFixtureTopomapTheSubgoalsPredictionIsReturnedAndRes
   EXPECT_EQ(source->propose(frame("images/frame_5.png", 6)).status, Guidance::Status::kNoGuidance);
 }
 
+TEST_P(WaypointPlugins, OdometryLocalisationAimsAtTheNodeTheLookaheadNamesWithOnePass) {
+  const nlohmann::json g = test::golden(GetParam());
+  const std::string model = model_fixture(std::string(GetParam()) + "/model.onnx");
+  // The fixture topomap (5 nodes) with recorded poses: 0.5 m apart along x of a frame that is not
+  // the robot's odometry frame. The robot stands still at node 0 (the anchor), so its progress is
+  // 0 and a 1.2 m lookahead names node 3 (1.5 m).
+  const fs::path map = test::fresh_folder(std::string("odometry_map_") + GetParam());
+  for (int i = 0; i < 5; ++i)
+    fs::copy_file(model_fixture("images/topomap/" + std::to_string(i) + ".png"), map / (std::to_string(i) + ".png"));
+  std::ofstream(map / "odom.csv") << "node,time,x,y,theta\n0,0,5,5,0\n1,1,5.5,5,0\n2,2,6,5,0\n3,3,6.5,5,0\n4,4,7,5,0\n";
+  auto source = make<GuidanceSource>(std::string("{plugin: ") + GetParam() + ", model: " + model + ", topomap: " +
+                                     map.string() + ", metric_scale: 1.0, localisation: odometry, "
+                                     "subgoal_lookahead: 1.2}");
+  const Guidance out = run(*source, g["inputs"]["frames"]);
+  ASSERT_EQ(out.status, Guidance::Status::kOk) << out.message;
+  EXPECT_NE(out.message.find("closest node 0 of 4, subgoal 3"), std::string::npos) << out.message;
+  EXPECT_FALSE(out.goal_reached);
+  models::WaypointNetwork net(model, {85, 64}, 5, 5, {models::Backend::kAuto, 1});
+  std::vector<cv::Mat> planes;
+  for (const auto& f : g["inputs"]["frames"])
+    planes.push_back(models::image_planes(test::fixture_rgb(f), {85, 64}, models::Resize::kArea));
+  const auto p = net.predict(models::stack_planes(planes),
+                             models::image_planes(test::fixture_rgb("images/topomap/3.png"), {85, 64},
+                                                  models::Resize::kArea));
+  const std::vector<Pose2> expected = models::decode_gnm_vint(p.action.data(), 5, models::HeadingSource::kGeometry);
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_NEAR(out.trajectory.poses[k].x, expected[k].x, 1e-6);
+    EXPECT_NEAR(out.trajectory.poses[k].y, expected[k].y, 1e-6);
+  }
+  // Without recorded poses the mode is a configuration error that names the folder.
+  fs::remove(map / "odom.csv");
+  const std::string e = error_of<GuidanceSource>(std::string("{plugin: ") + GetParam() + ", model: " + model +
+                                                 ", topomap: " + map.string() + ", localisation: odometry}");
+  EXPECT_NE(e.find("localisation"), std::string::npos) << e;
+  EXPECT_NE(e.find("the topomap " + map.string() + " has no odom.csv"), std::string::npos) << e;
+  fs::remove_all(map);
+}
+
 INSTANTIATE_TEST_SUITE_P(Models, WaypointPlugins, ::testing::Values("gnm", "vint"));
 
 TEST_F(ModelPlugins, NomadSamplesAreTheSeededDdpmRunInMetres) {

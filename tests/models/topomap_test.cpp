@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "odometry_localisation.h"
 #include "topological_map.h"
 #include "topomap_navigator.h"
 
@@ -158,6 +160,112 @@ TEST(TopomapNavigator, FirstMinimumWinsAndBadModelOutputIsRefused) {
 
 // --- The topomap folder --------------------------------------------------------------------
 
+// A straight route along x: nodes every 0.5 m from 0 to 5 m (11 nodes), recorded facing +x.
+std::vector<Pose2> straight_route() {
+  std::vector<Pose2> nodes;
+  for (int i = 0; i <= 10; ++i) nodes.push_back({0.5 * i, 0.0, 0.0});
+  return nodes;
+}
+
+OdometryNavigatorSettings odometry_settings(std::size_t radius, double lookahead, double goal_distance) {
+  OdometryNavigatorSettings o;
+  o.radius = radius;
+  o.lookahead = lookahead;
+  o.goal_distance = goal_distance;
+  o.metres_per_step = 0.25;
+  return o;
+}
+
+TEST(OdometryNavigator, TheOdometryIsTiedToNodeZeroByTheAnchor) {
+  OdometryNavigator nav(straight_route(), odometry_settings(4, 1.0, 0.2));
+  // The robot's odometry frame is not the map's: it stands at node 0 at odom pose (2, 3, pi/2).
+  nav.anchor({2.0, 3.0, M_PI / 2});
+  // 1.2 m forward along its heading: map position (1.2, 0), on segment (2, 3) at t = 0.4.
+  const TopomapStep s = nav.step({2.0, 4.2, M_PI / 2});
+  EXPECT_NEAR(nav.position_in_map().x, 1.2, 1e-12);
+  EXPECT_NEAR(nav.position_in_map().y, 0.0, 1e-12);
+  EXPECT_NEAR(nav.progress(), 1.2, 1e-12);
+  EXPECT_EQ(s.closest, 2u);
+  EXPECT_EQ(s.subgoal, 5u);  // the first node at >= 1.2 + 1.0 m of route: 2.5 m
+  EXPECT_EQ(s.first, 0u);
+  EXPECT_EQ(s.last, 5u);  // [0 - 4, 0 + 4 + 1]: the window the visual mode would search
+  ASSERT_EQ(s.distances.size(), 6u);
+  EXPECT_NEAR(s.distances[0], 1.2 / 0.25, 1e-12);  // metres / metres_per_step
+  EXPECT_NEAR(s.distances[5], 1.3 / 0.25, 1e-12);
+  EXPECT_FALSE(s.goal_reached);
+}
+
+TEST(OdometryNavigator, BesideTheRouteTheSubgoalIsAheadNeverBehind) {
+  OdometryNavigator nav(straight_route(), odometry_settings(10, 1.0, 0.2));
+  nav.anchor({0.0, 0.0, 0.0});
+  // An avoidance: 0.6 m beside the route, turned away. The nearest node (2.0 m) is behind the
+  // robot's progress of 2.05 m; the subgoal is the first node 1 m of route further on.
+  const TopomapStep s = nav.step({2.05, 0.6, 1.4});
+  EXPECT_NEAR(nav.progress(), 2.05, 1e-12);
+  EXPECT_EQ(s.closest, 4u);
+  EXPECT_EQ(s.subgoal, 7u);  // 3.5 m >= 3.05 m
+  // Walking along, the subgoal advances with the progress and stays lookahead metres ahead.
+  for (double x = 0.0; x <= 4.0; x += 0.1) {
+    const TopomapStep t = nav.step({x, -0.3, 0.0});
+    EXPECT_GE(0.5 * static_cast<double>(t.subgoal), std::min(x + 1.0, 5.0) - 1e-9) << x;
+    EXPECT_LT(0.5 * static_cast<double>(t.subgoal), x + 1.5 + 1e-9) << x;
+  }
+}
+
+TEST(OdometryNavigator, TheGoalIsReachedWithinTheGoalDistanceOrWhenTheGoalNodeIsClosest) {
+  OdometryNavigator within(straight_route(), odometry_settings(20, 1.0, 0.2));
+  within.anchor({0.0, 0.0, 0.0});
+  EXPECT_FALSE(within.step({4.75, 0.0, 0.0}).goal_reached);  // 0.25 m from the goal node
+  const TopomapStep s = within.step({4.85, 0.1, 0.0});         // 0.18 m
+  EXPECT_TRUE(s.goal_reached);
+  EXPECT_EQ(s.subgoal, 10u);  // past the last lookahead: the goal node
+  OdometryNavigator closest(straight_route(), odometry_settings(20, 1.0, -1.0));
+  closest.anchor({0.0, 0.0, 0.0});
+  EXPECT_FALSE(closest.step({4.7, 0.0, 0.0}).goal_reached);  // nearest in progress: node 9
+  EXPECT_TRUE(closest.step({4.8, 0.0, 0.0}).goal_reached);   // node 10
+}
+
+TEST(OdometryNavigator, TheSearchStaysWithinRadiusOfTheClosestNodeAndResetStartsAgain) {
+  OdometryNavigator nav(straight_route(), odometry_settings(1, 0.5, 0.2));
+  nav.anchor({0.0, 0.0, 0.0});
+  // A jump to 4.8 m: only the segments (0, 1) and (1, 2) are searched, so progress is 1.0 m.
+  TopomapStep s = nav.step({4.8, 0.0, 0.0});
+  EXPECT_EQ(s.last, 2u);
+  EXPECT_NEAR(nav.progress(), 1.0, 1e-12);
+  EXPECT_EQ(s.closest, 2u);
+  s = nav.step({4.8, 0.0, 0.0});  // the window follows: segments 1 ... 3
+  EXPECT_EQ(s.first, 1u);
+  EXPECT_NEAR(nav.progress(), 2.0, 1e-12);
+  nav.reset();
+  EXPECT_FALSE(nav.anchored());
+  EXPECT_THROW(nav.step({0.0, 0.0, 0.0}), std::logic_error);
+  nav.anchor({0.0, 0.0, 0.0});
+  EXPECT_EQ(nav.step({0.1, 0.0, 0.0}).first, 0u);
+}
+
+TEST(OdometryNavigator, BadInputIsRefused) {
+  EXPECT_THROW(OdometryNavigator({}, odometry_settings(4, 1.0, 0.2)), std::invalid_argument);
+  EXPECT_THROW(OdometryNavigator({{0.0, NAN, 0.0}}, odometry_settings(4, 1.0, 0.2)), std::invalid_argument);
+  EXPECT_THROW(OdometryNavigator(straight_route(), odometry_settings(4, -1.0, 0.2)), std::invalid_argument);
+  OdometryNavigatorSettings bad_goal = odometry_settings(4, 1.0, 0.2);
+  bad_goal.goal_node = 11;
+  EXPECT_THROW(OdometryNavigator(straight_route(), bad_goal), std::invalid_argument);
+  OdometryNavigator nav(straight_route(), odometry_settings(4, 1.0, 0.2));
+  EXPECT_THROW(nav.step({0.0, 0.0, 0.0}), std::logic_error);  // not anchored
+  EXPECT_THROW(nav.anchor({INFINITY, 0.0, 0.0}), std::invalid_argument);
+  nav.anchor({0.0, 0.0, 0.0});
+  EXPECT_THROW(nav.step({NAN, 0.0, 0.0}), std::invalid_argument);
+  // An explicit goal node ends the route there.
+  OdometryNavigatorSettings early = odometry_settings(20, 1.0, 0.2);
+  early.goal_node = 4;
+  OdometryNavigator short_route(straight_route(), early);
+  short_route.anchor({0.0, 0.0, 0.0});
+  const TopomapStep s = short_route.step({1.9, 0.0, 0.0});
+  EXPECT_EQ(s.last, 4u);
+  EXPECT_EQ(s.subgoal, 4u);
+  EXPECT_TRUE(s.goal_reached);
+}
+
 class TopomapFolder : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -214,6 +322,28 @@ TEST_F(TopomapFolder, ErrorsNameTheFolderAndTheProblem) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("topomap folder not found: "), std::string::npos);
   }
+}
+
+TEST_F(TopomapFolder, RecordedNodePosesAreReadFromOdomCsv) {
+  for (int i = 0; i < 3; ++i) image(std::to_string(i) + ".png", i);
+  EXPECT_TRUE(TopologicalMap(dir_.string()).poses().empty());  // no odom.csv: no poses
+  std::ofstream(dir_ / "odom.csv") << "node,time,x,y,theta\n0,0,0,0,0\n1,2.5,0.5,0.25,0.1\n2,5,1,0.5,-0.2\n";
+  const TopologicalMap map(dir_.string());
+  ASSERT_EQ(map.poses().size(), 3u);
+  EXPECT_DOUBLE_EQ(map.poses()[1].x, 0.5);
+  EXPECT_DOUBLE_EQ(map.poses()[1].y, 0.25);
+  EXPECT_DOUBLE_EQ(map.poses()[2].theta, -0.2);
+  const std::string file = (dir_ / "odom.csv").string();
+  std::ofstream(file, std::ios::trunc) << "x,y\n";
+  EXPECT_NE(error().find(file + ":1: the header must be 'node,time,x,y,theta'"), std::string::npos) << error();
+  std::ofstream(file, std::ios::trunc) << "node,time,x,y,theta\n0,0,0,0,0\n1,2.5,zero,0,0\n";
+  EXPECT_NE(error().find(file + ":3: 'zero' is not a finite number"), std::string::npos) << error();
+  std::ofstream(file, std::ios::trunc) << "node,time,x,y,theta\n0,0,0,0,0\n2,2.5,0,0,0\n";
+  EXPECT_NE(error().find(file + ":3: node '2' out of order: expected node 1"), std::string::npos) << error();
+  std::ofstream(file, std::ios::trunc) << "node,time,x,y,theta\n0,0,0,0,0\n1,2.5,0,0\n";
+  EXPECT_NE(error().find(file + ":3: expected 5 values"), std::string::npos) << error();
+  std::ofstream(file, std::ios::trunc) << "node,time,x,y,theta\n0,0,0,0,0\n1,2.5,0,0,0\n";
+  EXPECT_NE(error().find("has poses of 2 nodes, the folder has 3 node images"), std::string::npos) << error();
 }
 
 }  // namespace

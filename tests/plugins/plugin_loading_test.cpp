@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include "saferpath/config_validation.h"
 #include "saferpath/plugin_registry.h"
@@ -131,12 +134,13 @@ TEST(PluginLoading, UnresolvableSymbolQuotesDlerror) {
   expect_contains(e.what(), "undefined symbol: saferpath_fixture_symbol_that_does_not_exist");
 }
 
-TEST(PluginLoading, NotAnElfFileQuotesDlerror) {
+TEST(PluginLoading, NotAnElfFileIsRefusedBeforeDlopen) {
   PluginRegistry registry(Logger(LogLevel::kOff));
   const PluginLoadError e = load_error(registry, fixture("garbage", "not_a_library.so"));
-  EXPECT_EQ(e.reason(), PluginLoadError::Reason::kOpenFailed);
+  EXPECT_EQ(e.reason(), PluginLoadError::Reason::kBroken);
+  expect_contains(e.what(), "broken plugin library");
   expect_contains(e.what(), "not_a_library.so");
-  expect_contains(e.what(), "dlopen failed");
+  expect_contains(e.what(), "not an ELF shared library");
 }
 
 TEST(PluginLoading, DirectoryScanKeepsGoingAfterFailures) {
@@ -170,6 +174,38 @@ TEST(PluginLoading, SearchPathOrder) {
   EXPECT_EQ(p[1], "/b");
   EXPECT_EQ(p[2], "/c");
   EXPECT_EQ(std::filesystem::weakly_canonical(p[3]), std::filesystem::weakly_canonical(SAFERPATH_BUILD_PLUGIN_DIR));
+}
+
+// A copy of `source` cut to `size` bytes.
+void write_truncated(const std::string& source, const std::filesystem::path& target, std::uintmax_t size) {
+  std::ifstream in(source, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), size);
+  std::ofstream(target, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(size));
+}
+
+TEST(PluginLoading, TruncatedLibrariesAreRefusedAndTheRestOfTheFolderLoads) {
+  // Each of these used to kill the process with SIGBUS inside dlopen.
+  const std::string good = fixture("good", "fixture_good.so");
+  const std::uintmax_t full = std::filesystem::file_size(good);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "saferpath_truncated_plugins";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(good, dir / "b_good.so");
+  write_truncated(good, dir / "a_4k.so", 4096);
+  write_truncated(good, dir / "c_tenth.so", full / 10);
+  write_truncated(good, dir / "d_half.so", full / 2);
+  PluginRegistry registry(Logger(LogLevel::kOff));
+  registry.load_directories({dir.string()});
+  EXPECT_NE(registry.find(InterfaceKind::kRefiner, "fixture_echo"), nullptr);
+  ASSERT_EQ(registry.failures().size(), 3u);
+  for (const PluginLoadError& e : registry.failures()) {
+    EXPECT_EQ(e.reason(), PluginLoadError::Reason::kBroken) << e.what();
+    expect_contains(e.what(), "broken plugin library " + e.library());
+    expect_contains(e.what(), "truncated: ");
+  }
+  expect_contains(registry.failures()[0].what(), "a_4k.so: truncated: 4096 bytes");
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

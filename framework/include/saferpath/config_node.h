@@ -3,6 +3,7 @@
 // from — also after `extends:` merging and `--set` overrides, which plain yaml-cpp nodes
 // cannot do.
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -67,6 +68,10 @@ struct ConfigNode::Entry {
   SourceLocation key_location;
   ConfigNode value;
 };
+
+// The largest configuration file ConfigLoader reads (1 MiB; the shipped files are a few KB):
+// larger ones are refused before parsing.
+inline constexpr std::uintmax_t kMaxConfigFileBytes = 1u << 20;
 
 // Loads configuration files: YAML parsing, `extends:`, and `--set` overrides.
 //

@@ -21,6 +21,7 @@ namespace saferpath {
 class PluginLoadError : public std::runtime_error {
  public:
   enum class Reason {
+    kBroken,       // not a loadable ELF shared library for this process, or truncated (checked before dlopen)
     kOpenFailed,   // dlopen failed (message quotes dlerror(): missing file, unresolved symbol)
     kNotAPlugin,   // no SAFERPATH_MANIFEST_SYMBOL in the library
     kAbiMismatch,  // built for another ABI, manifest layout or standard library
@@ -65,8 +66,10 @@ struct LibraryInfo {
 // Loads plugin libraries and creates plugin instances.
 //
 // Libraries are opened with dlopen(RTLD_NOW | RTLD_LOCAL) and never closed while the process
-// runs (objects and schemas they created stay valid). The manifest is checked — layout size
-// and alignment, ABI major/minor, standard library — before any plugin code runs.
+// runs (objects and schemas they created stay valid). Before dlopen the file's ELF headers are
+// checked against its size (a truncated library would fault inside the loader); after it the
+// manifest is checked — layout size and alignment, ABI major/minor, standard library — before
+// any plugin code runs.
 //
 // Thread-safety: loading and add() are not thread-safe; once loading is done, all const
 // methods (look-ups, create) may be called from several threads.

@@ -86,16 +86,19 @@ class NomadGuidance final : public GuidanceSource {
       } catch (const std::invalid_argument& e) {
         p.fail("goal_node", std::string(e.what()) + " (topomap " + topomap_->folder() + ")");
       }
+      odometry_ = models::odometry_navigator(p, *topomap_, metric_.scale);
     }
   }
 
   void reset() override {
     queue_.clear();
     if (navigator_) navigator_->reset();
+    if (odometry_) odometry_->reset();
   }
 
   Guidance propose(const Observation& observation) override {
     Guidance g;
+    if (odometry_ && !odometry_->anchored()) odometry_->anchor(observation.state.pose);
     queue_.push(observation);
     if (!queue_.ready()) {
       g.status = Guidance::Status::kNoGuidance;
@@ -114,8 +117,8 @@ class NomadGuidance final : public GuidanceSource {
       models::RecordingWindow<std::vector<float>> window(
           [&](std::size_t node) { return model_->encode(stack, node_planes_.at(node)); },
           [&](const std::vector<float>& c) { return model_->distance(c); });
-      const models::TopomapStep step = navigator_->step(window);
-      condition = window.output(step.subgoal - step.first);
+          const models::TopomapStep step = odometry_ ? odometry_->step(observation.state.pose) : navigator_->step(window);
+      condition = window.output_for(step.subgoal);
       g.goal_reached = step.goal_reached;
       m << "closest node " << step.closest << " of " << navigator_->goal_node() << ", subgoal " << step.subgoal
         << ", distance " << step.distances[step.nearest - step.first];
@@ -151,6 +154,7 @@ class NomadGuidance final : public GuidanceSource {
   std::unique_ptr<models::TopologicalMap> topomap_;
   std::vector<cv::Mat> node_planes_;
   std::unique_ptr<models::TopomapNavigator> navigator_;
+  std::unique_ptr<models::OdometryNavigator> odometry_;  // null: visual localisation
 };
 
 }  // namespace

@@ -52,6 +52,9 @@ struct TopomapSpec {
   Every every = Every::kDistance;
   double spacing = 0.5;       // metres of travel between nodes (every: distance)
   double period = 1.0;        // seconds between nodes (every: time)
+  // The recorder's success radius (metres); <= 0 = the mission's goal_tolerance. Smaller puts the
+  // goal node, the last frame before the recorder stops, nearer the goal.
+  double goal_tolerance = 0.0;
   std::string cache_dir;      // where recordings are kept; the runner sets <results>/topomaps
 };
 
