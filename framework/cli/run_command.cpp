@@ -1,14 +1,52 @@
 // saferpath run EXPERIMENT.yaml: runs an experiment in the simulator and prints its table.
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <string>
 
 #include "commands.h"
 #include "exit_codes.h"
 #include "saferpath/experiment/runner.h"
 
 namespace saferpath::cli {
+namespace {
+
+std::atomic<int> g_interrupt{0};  // the signal that asked the run to stop, 0 = none
+
+// The first SIGINT / SIGTERM asks the runner to stop after saving what is done; a second one
+// ends the process at once (the default action).
+extern "C" void on_interrupt(int signal_number) {
+  if (g_interrupt.exchange(signal_number) != 0) {
+    ::signal(signal_number, SIG_DFL);
+    ::raise(signal_number);
+  }
+}
+
+// Quoted for a POSIX shell.
+std::string shell_word(const std::string& word) {
+  if (!word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=:,") ==
+                           std::string::npos)
+    return word;
+  std::string out = "'";
+  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// The command that finishes an interrupted run: the same experiment, seeds, trials and
+// overrides, into the same folder.
+std::string resume_command(const Arguments& args, const std::string& out) {
+  std::string command = "saferpath run " + shell_word(args.positional[0]);
+  if (args.has("--seeds")) command += " --seeds " + shell_word(args.value("--seeds"));
+  if (args.has("--trials")) command += " --trials " + shell_word(args.value("--trials"));
+  for (const std::string& s : args.values("--set")) command += " --set " + shell_word(s);
+  return command + " --out " + shell_word(out) + " --resume";
+}
+
+}  // namespace
 
 int run(const Arguments& args) {
   if (args.positional.size() != 1) throw UsageError("run takes one EXPERIMENT file");
@@ -35,7 +73,23 @@ int run(const Arguments& args) {
   options.quiet = args.has("--quiet");
   options.progress_bar = isatty(STDERR_FILENO) != 0;
   for (const LibraryInfo& l : registry.libraries()) options.plugin_libraries.push_back(l.path);
+  options.stop_requested = [] { return g_interrupt.load() != 0; };
+  struct sigaction action {};
+  action.sa_handler = on_interrupt;
+  sigemptyset(&action.sa_mask);
+  ::sigaction(SIGINT, &action, nullptr);
+  ::sigaction(SIGTERM, &action, nullptr);
   const experiment::RunResult r = experiment::run_experiment(doc, registry, options, std::cerr);
+  if (r.interrupted) {
+    const int signal_number = g_interrupt.load();
+    std::cerr << "\nsaferpath: interrupted by " << (signal_number == SIGTERM ? "SIGTERM" : "SIGINT") << ": "
+              << r.trials_resumed + r.trials_run << " of " << r.trials_total << " (method, trial) pairs are in "
+              << options.out_dir << " (" << r.trials_run << " from this run; "
+              << (options.workers == experiment::Workers::kProcesses ? "the trials in progress were abandoned"
+                                                                     : "the trials in progress were finished")
+              << "); no summary was written. Finish it with:\n  " << resume_command(args, options.out_dir) << "\n";
+    return 128 + signal_number;
+  }
   std::cout << experiment::summary_markdown(doc.spec, r.summaries) << "\n"
             << "results: " << options.out_dir << " (" << r.trials_run << " trials run, " << r.trials_resumed
             << " resumed)\n";

@@ -26,10 +26,16 @@ std::vector<T> read_lines(const std::string& path, F parse) {
   std::vector<T> out;
   std::ifstream in(path);
   std::string line;
+  std::size_t number = 0;
   while (std::getline(in, line)) {
+    ++number;
     if (line.empty()) continue;
     if (in.eof()) break;  // no newline after it: the run was killed while writing this line
-    out.push_back(parse(line));
+    try {
+      out.push_back(parse(line));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": " + e.what());
+    }
   }
   return out;
 }

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core/utility.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -22,6 +23,7 @@
 #include "saferpath/experiment/topomap_recording.h"
 #include "saferpath/version.h"
 #include "saferpath_git_revision.h"
+#include "results_lock.h"
 #include "text_files.h"
 #include "worker_processes.h"
 
@@ -35,6 +37,29 @@ struct Task {
   std::size_t method;
 };
 
+// Refuses a results folder whose records cannot be resumed into `spec`: one (method, trial)
+// recorded twice (two runs wrote the folder at once), or trials past the ones asked for
+// (`--trials` below the folder's count would summarise fewer than it holds).
+void check_resumable(const std::vector<TrialRecord>& records, const ExperimentSpec& spec, const fs::path& file) {
+  std::map<std::pair<std::string, int>, std::size_t> seen;
+  int highest = -1;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const TrialRecord& r = records[i];
+    const auto [it, fresh] = seen.emplace(std::make_pair(r.method, r.trial), i + 1);
+    if (!fresh)
+      throw std::runtime_error("cannot resume: " + file.string() + " holds trial " + std::to_string(r.trial) +
+                               " of method " + r.method + " twice (records " + std::to_string(it->second) + " and " +
+                               std::to_string(i + 1) +
+                               "): two runs wrote this folder at once; keep one record of each, or run anew");
+    highest = std::max(highest, r.trial);
+  }
+  if (highest >= spec.trials)
+    throw std::runtime_error("cannot resume: " + file.string() + " holds trials up to " + std::to_string(highest) +
+                             ", more than the " + std::to_string(spec.trials) +
+                             " asked for; resume with --trials " + std::to_string(highest + 1) +
+                             " or more (or without --trials)");
+}
+
 }  // namespace
 
 RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& registry, const RunOptions& options,
@@ -44,6 +69,7 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
   const fs::path out(options.out_dir);
   if (spec.has_topomap) spec.topomap.cache_dir = (out / "topomaps").string();
   fs::create_directories(out);
+  const ResultsLock lock(out);  // one run per folder at a time
   const fs::path trials_path = out / "trials.jsonl", timings_path = out / "timings.jsonl";
   // The seed set heads the file: a folder of tuning trials never resumes as evaluation trials.
   const std::string config = "# seeds: " + std::string(to_string(spec.seed_set)) + " (base " +
@@ -60,6 +86,7 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
                                " differs from this experiment's resolved configuration");
     records = read_trial_records(trials_path.string());
     timings = read_trial_timings(timings_path.string());
+    check_resumable(records, spec, trials_path);
     // Drop whatever a killed run left half-written: rewrite both files with the complete records.
     std::string trial_lines, timing_lines;
     for (const TrialRecord& r : records) trial_lines += to_json_line(r) + "\n";
@@ -78,6 +105,8 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
 
   RunResult result;
   result.trials_resumed = static_cast<int>(records.size());
+  result.trials_total = spec.trials * static_cast<int>(spec.methods.size());
+  const auto stopping = [&] { return options.stop_requested && options.stop_requested(); };
   JsonlAppender trial_file(trials_path.string()), timing_file(timings_path.string());
   Logger logger(doc.log_level);
 
@@ -193,7 +222,7 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
       }
       return reply;
     };
-    run_in_worker_processes(jobs, units.size(), work, [&](std::size_t unit, const std::string& reply) {
+    const bool completed = run_in_worker_processes(jobs, units.size(), work, [&](std::size_t unit, const std::string& reply) {
       std::istringstream lines(reply);
       for (std::size_t i : units[unit]) {
         std::string record_line, timing_line;
@@ -203,7 +232,8 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
         std::lock_guard<std::mutex> lock(mutex);
         finish(i, std::move(r));
       }
-    }, [&](std::size_t unit) { return "trial " + std::to_string(tasks[units[unit].front()].trial); });
+    }, [&](std::size_t unit) { return "trial " + std::to_string(tasks[units[unit].front()].trial); }, stopping);
+    result.interrupted = !completed;
   } else {
     const auto worker = [&] {
       while (true) {
@@ -212,6 +242,10 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
         {
           std::lock_guard<std::mutex> lock(mutex);
           if (failure) return;
+          if (stopping()) {
+            result.interrupted = true;
+            return;
+          }
         }
         try {
           TrialResult r = run_task(i);
@@ -229,6 +263,33 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
     for (std::thread& t : threads) t.join();
   }
   if (failure) std::rethrow_exception(failure);
+  if (result.interrupted) {
+    // Nothing finished is lost: the pairs done after the written prefix go out too (out of
+    // order; the resumed run puts every record back in order).
+    for (std::size_t i = written; i < tasks.size(); ++i)
+      if (finished[i]) {
+        trial_file.append(to_json_line(finished[i]->record));
+        timing_file.append(to_json_line(finished[i]->timings));
+        ++result.trials_run;
+      }
+    return result;
+  }
+  if (result.trials_resumed > 0) {
+    // Trial-major, methods in the experiment's order: the order one uninterrupted run writes.
+    std::map<std::string, std::size_t> method_index;
+    for (std::size_t m = 0; m < spec.methods.size(); ++m) method_index[spec.methods[m].name] = m;
+    const auto key = [&](const std::string& method, int trial) { return std::make_pair(trial, method_index[method]); };
+    std::stable_sort(records.begin(), records.end(),
+                     [&](const TrialRecord& a, const TrialRecord& b) { return key(a.method, a.trial) < key(b.method, b.trial); });
+    std::stable_sort(timings.begin(), timings.end(), [&](const TrialTimings& a, const TrialTimings& b) {
+      return key(a.method, a.trial) < key(b.method, b.trial);
+    });
+    std::string trial_lines, timing_lines;
+    for (const TrialRecord& r : records) trial_lines += to_json_line(r) + "\n";
+    for (const TrialTimings& t : timings) timing_lines += to_json_line(t) + "\n";
+    write_text_file(trials_path, trial_lines);
+    write_text_file(timings_path, timing_lines);
+  }
 
   result.summaries = summarize(spec, records, timings);
   write_text_file(out / "summary.csv", summary_csv(result.summaries));

@@ -111,6 +111,8 @@ class Pool {
       }
       if (pid == 0) {
         ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+        ::signal(SIGINT, SIG_IGN);  // the caller decides what an interrupt means
+        ::signal(SIGTERM, SIG_IGN);
         if (::getppid() != parent) ::_exit(1);  // the caller died before prctl took effect
         for (Worker& w : workers_) close_fd(w.channel);  // the other workers' ends are not this one's
         ::close(ends[0]);
@@ -192,10 +194,11 @@ class Pool {
 
 }  // namespace
 
-void run_in_worker_processes(int workers, std::size_t task_count, const std::function<std::string(std::size_t)>& work,
+bool run_in_worker_processes(int workers, std::size_t task_count, const std::function<std::string(std::size_t)>& work,
                              const std::function<void(std::size_t, const std::string&)>& on_reply,
-                             const std::function<std::string(std::size_t)>& name_task) {
-  if (task_count == 0) return;
+                             const std::function<std::string(std::size_t)>& name_task,
+                             const std::function<bool()>& stop_requested) {
+  if (task_count == 0) return true;
   const int count = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(1, workers)), task_count));
   Pool pool(name_task);
   pool.start(count, work);
@@ -212,7 +215,9 @@ void run_in_worker_processes(int workers, std::size_t task_count, const std::fun
         fds.push_back({w.channel, POLLIN, 0});
         polled.push_back(&w);
       }
-    if (::poll(fds.data(), fds.size(), -1) < 0) {
+    if (stop_requested && stop_requested()) return false;  // the pool's destructor kills the workers
+    const int ready = ::poll(fds.data(), fds.size(), stop_requested ? 100 : -1);
+    if (ready < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error(std::string("worker processes: poll: ") + std::strerror(errno));
     }
@@ -239,6 +244,7 @@ void run_in_worker_processes(int workers, std::size_t task_count, const std::fun
       }
     }
   }
+  return true;
 }
 
 }  // namespace saferpath::experiment

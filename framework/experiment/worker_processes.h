@@ -19,9 +19,15 @@ namespace saferpath::experiment {
 // or "task N" without it) and the signal.
 // On any error, or when `on_reply` throws, every worker is stopped and reaped before the
 // exception propagates. Workers end with _exit (no atexit handlers, no stdio flushing of the
-// caller's buffers), and receive SIGKILL if the calling process dies.
-void run_in_worker_processes(int workers, std::size_t task_count, const std::function<std::string(std::size_t)>& work,
+// caller's buffers), and receive SIGKILL if the calling process dies. Workers ignore SIGINT
+// and SIGTERM (a terminal's Ctrl-C reaches the whole process group): the caller decides.
+//
+// `stop_requested` (optional) is polled at least every 100 ms: once it returns true, the tasks
+// in progress are abandoned (their workers killed and reaped) and the function returns false.
+// It returns true when every task was done.
+bool run_in_worker_processes(int workers, std::size_t task_count, const std::function<std::string(std::size_t)>& work,
                              const std::function<void(std::size_t, const std::string&)>& on_reply,
-                             const std::function<std::string(std::size_t)>& name_task = {});
+                             const std::function<std::string(std::size_t)>& name_task = {},
+                             const std::function<bool()>& stop_requested = {});
 
 }  // namespace saferpath::experiment

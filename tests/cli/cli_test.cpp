@@ -155,6 +155,30 @@ TEST(Cli, AnOversizedConfigFileIsRefusedBeforeParsing) {
   EXPECT_NE(r.output.find("more than the 1048576 a configuration file may have"), std::string::npos) << r.output;
 }
 
+TEST(Cli, ASignalEndsARunWithItsFinishedTrialsSavedAndTheResumeCommand) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / "saferpath_cli_interrupted";
+  fs::remove_all(out);
+  const std::string experiment = source("configs/experiments/smoke_corridor.yaml");
+  // SIGTERM after 3 s of a run that takes far longer.
+  const Result r = run("run " + experiment + " --trials 40 --jobs 2 --quiet --out " + out.string() +
+                       " --set seed=21 2>&1 & pid=$!; sleep 3; kill -TERM $pid; wait $pid; echo \"exit=$?\"");
+  EXPECT_NE(r.output.find("exit=143"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("interrupted by SIGTERM"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("saferpath run " + experiment + " --trials 40 --set seed=21 --out " + out.string() +
+                          " --resume"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out / "summary.md"));
+  std::ifstream trials(out / "trials.jsonl");
+  std::string line;
+  std::size_t lines = 0;
+  while (std::getline(trials, line)) lines += line.empty() ? 0 : 1;
+  EXPECT_NE(r.output.find(" " + std::to_string(lines) + " of 80 (method, trial) pairs are in"), std::string::npos)
+      << r.output;
+  fs::remove_all(out);
+}
+
 TEST(Cli, DryRunRunsThePipeline) {
   const Result r = run("dry-run " + source("configs/pipelines/minimal.yaml") + " --frames 3");
   EXPECT_EQ(r.code, 0) << r.output;

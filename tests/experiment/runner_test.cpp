@@ -1,5 +1,8 @@
 // The experiment runner: determinism across job counts, resume, success rules, statistics.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -123,6 +126,76 @@ TEST_F(Runner, ResumedRunMatchesAnUninterruptedOne) {
   }
   // Another configuration must not be resumed into the same folder.
   EXPECT_THROW(run(load({"trials=3", "seed=8"}), "resumed", 1, {}, true), std::runtime_error);
+}
+
+// The message of what `f` throws, "" if it does not.
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_F(Runner, AFolderAnotherRunHoldsIsRefused) {
+  const ExperimentDocument doc = load({"trials=1"});
+  fs::create_directories(dir_ / "busy");
+  // What a run in another process holds while it writes: flock on <out>/.lock.
+  const int fd = ::open((dir_ / "busy" / ".lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  const std::string e = error_of([&] { run(doc, "busy", 1); });
+  EXPECT_NE(e.find("another saferpath run is writing to " + (dir_ / "busy").string()), std::string::npos) << e;
+  EXPECT_FALSE(fs::exists(dir_ / "busy" / "trials.jsonl"));  // nothing written beside it
+  ::close(fd);  // the other run ended: the folder is free
+  EXPECT_EQ(run(doc, "busy", 1).trials_run, 2);
+}
+
+TEST_F(Runner, AResumeRefusesDuplicateRecordsAndTrialsPastTheOnesAskedFor) {
+  const ExperimentDocument doc = load({"trials=2"});
+  run(doc, "twice", 1);
+  const std::string lines = read(dir_ / "twice" / "trials.jsonl");
+  { std::ofstream(dir_ / "twice" / "trials.jsonl", std::ios::app) << lines.substr(0, lines.find('\n') + 1); }
+  std::string e = error_of([&] { run(doc, "twice", 1, {}, true); });
+  EXPECT_NE(e.find("holds trial 0 of method baseline twice (records 1 and 5)"), std::string::npos) << e;
+  run(doc, "fewer", 1);
+  e = error_of([&] { run(doc, "fewer", 1, 1, true); });
+  EXPECT_NE(e.find("holds trials up to 1, more than the 1 asked for; resume with --trials 2"), std::string::npos) << e;
+  EXPECT_EQ(run(doc, "fewer", 1, 3, true).trials_run, 2);  // more trials than it holds: the rest run
+  // A record that cannot be read is named by its line in the file.
+  { std::ofstream(dir_ / "fewer" / "trials.jsonl", std::ios::app) << "{\"method\": 3}\n"; }
+  e = error_of([&] { run(doc, "fewer", 1, 3, true); });
+  EXPECT_NE(e.find((dir_ / "fewer" / "trials.jsonl").string() + ":7: bad trial record"), std::string::npos) << e;
+}
+
+TEST_F(Runner, AnInterruptedRunKeepsWhatFinishedAndItsResumeEqualsOneRun) {
+  const ExperimentDocument doc = load({"trials=6"});
+  run(doc, "full", 1);
+  for (const Workers workers : {Workers::kThreads, Workers::kProcesses}) {
+    const std::string name = workers == Workers::kThreads ? "threads" : "processes";
+    RunOptions o;
+    o.out_dir = (dir_ / name).string();
+    o.jobs = 2;
+    o.workers = workers;
+    o.quiet = true;
+    // Stop once the first pair is on disk (threads: checked between pairs; processes: every 100 ms).
+    const fs::path trials = dir_ / name / "trials.jsonl";
+    o.stop_requested = [&] { return fs::exists(trials) && fs::file_size(trials) > 0; };
+    std::ostringstream ignored;
+    const RunResult stopped = run_experiment(doc, registry_, o, ignored);
+    EXPECT_TRUE(stopped.interrupted) << name;
+    EXPECT_EQ(stopped.trials_total, 12);
+    EXPECT_GE(stopped.trials_run, 1) << name;
+    EXPECT_LT(stopped.trials_run, 12) << name;
+    EXPECT_EQ(read_trial_records(trials.string()).size(), static_cast<std::size_t>(stopped.trials_run)) << name;
+    EXPECT_FALSE(fs::exists(dir_ / name / "summary.md")) << name;
+    const RunResult resumed = run(doc, name, 2, {}, true);
+    EXPECT_FALSE(resumed.interrupted);
+    EXPECT_EQ(resumed.trials_resumed + resumed.trials_run, 12) << name;
+    EXPECT_EQ(read(trials), read(dir_ / "full" / "trials.jsonl")) << name;
+  }
 }
 
 TEST_F(Runner, CameraFrameFiguresAndVideoForTheChosenTrialsOnly) {

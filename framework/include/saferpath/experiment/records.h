@@ -17,7 +17,8 @@ TrialRecord trial_record_from_json(const std::string& line);
 TrialTimings trial_timings_from_json(const std::string& line);
 
 // Reads every complete record of a JSONL file (a final partial line — a run killed while
-// writing — is ignored). Missing file: empty.
+// writing — is ignored). Missing file: empty. A bad line throws std::runtime_error
+// "FILE:LINE: bad trial record: ..." (its line number in the file).
 std::vector<TrialRecord> read_trial_records(const std::string& path);
 std::vector<TrialTimings> read_trial_timings(const std::string& path);
 

@@ -2,6 +2,7 @@
 // Runs an experiment's trials (in parallel, results independent of the job count) into a
 // results folder, resumable.
 
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -31,20 +32,31 @@ struct RunOptions {
   bool figures = true;              // the figures the experiment's `outputs:` asks for
   std::optional<int> trials;        // override the experiment's trial count
   std::vector<std::string> plugin_libraries;  // for the manifest
+  // Polled between trials (threads) or every 100 ms (processes); once true the run stops:
+  // process workers abandon their trials in progress, thread workers finish theirs.
+  std::function<bool()> stop_requested;
 };
 
 struct RunResult {
   std::vector<MethodSummary> summaries;
   int trials_run = 0;      // (method, trial) pairs run now
   int trials_resumed = 0;  // pairs found in the folder
+  int trials_total = 0;    // pairs the experiment has (trials x methods)
+  // The run was stopped (RunOptions::stop_requested): every finished pair is in trials.jsonl,
+  // the summary files, figures and manifest are not written, `summaries` is empty.
+  bool interrupted = false;
 };
 
 // Runs every (trial, method) pair not yet in the folder. Writes, in out_dir: trials.jsonl and
 // timings.jsonl (appended and flushed per trial, in trial-major order whatever the job
 // count), summary.csv, summary.md, config.yaml (the resolved experiment), manifest.json and
 // (figures) paths_<method>.png and camera-frame figures frames/<method>/trial_<i>/ (+ .avi).
+// A resumed run rewrites both files in that order at its end, so a folder finished in several
+// runs (or an interrupted one) holds the same files as one run.
 // Throws std::runtime_error when the folder holds results of a different configuration (or
-// results without --resume), ConfigError for configuration problems found while running.
+// results without --resume), when another run holds the folder's lock (`.lock`), when a resume
+// finds a (method, trial) recorded twice or trials past `trials`, and ConfigError for
+// configuration problems found while running.
 // Progress goes to `progress`.
 RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& registry, const RunOptions& options,
                          std::ostream& progress);
