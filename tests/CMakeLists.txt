@@ -98,6 +98,8 @@ add_dependencies(solver_refiner_tests saferpath_refiner_nlopt saferpath_refiner_
 
 # The experiment runner (closed-loop trials in the simulator, results folders).
 saferpath_add_test(experiment_tests LABELS core SOURCES experiment/runner_test.cpp LINK saferpath::experiment)
+# Seeded mutations of the shipped configs: validation never crashes; what it accepts runs.
+saferpath_add_test(config_mutation_tests LABELS core SOURCES config/mutation_test.cpp LINK saferpath::experiment opencv_core)
 # The model tools: the training smoke test and the dataset/label known answers (Debian's
 # Python with PyTorch, installed by scripts/install-deps).
 add_test(NAME python.train_sim COMMAND /usr/bin/python3 -m unittest tests/python/test_train_sim.py

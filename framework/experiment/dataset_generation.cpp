@@ -150,7 +150,7 @@ ParameterSchema dataset_schema() {
   s.add_string("description", "", "What the dataset is for");
   s.add_strings("plugin_paths", {}, "Extra folders searched for plugin libraries (relative to this file)");
   s.add_int("seed", 0, "Seed base: trajectory i draws its world from derive_seed(seed, \"dataset/trajectory/i\")")
-      .at_least(0);
+      .range(0, 9007199254740992.0);
   s.add_int("trajectories", 100, "Trajectories to write").range(1, 100000);
   s.add_strings("families", {}, "World families drawn in turn (trajectory i: families[i mod n])").required();
   s.add_strings("held_out", {}, "Families kept out of the data entirely (for evaluation; recorded in the manifest)");

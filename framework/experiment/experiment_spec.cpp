@@ -95,13 +95,13 @@ ParameterSchema experiment_schema() {
   s.add_string("description", "", "What the experiment reproduces");
   s.add_strings("plugin_paths", {}, "Extra folders searched for plugin libraries (relative to this file)");
   s.add_int("seed", 0, "Evaluation seed base: trial i uses derive_seed(seed, \"trial/i\"); reported tables")
-      .at_least(0);
+      .range(0, 9007199254740992.0);
   s.add_int("tuning_seed", 0,
             "Tuning seed base (`run --seeds tuning`): the trials parameters are chosen on; must differ from seed")
       .optional()
-      .at_least(0);
+      .range(0, 9007199254740992.0);
   s.add_int("trials", 50, "Trials per method (paired: trial i is the same world for every method)").range(1, 100000);
-  s.add_double("time_limit", 60.0, "Simulated time per trial").unit("s").greater_than(0);
+  s.add_double("time_limit", 60.0, "Simulated time per trial").unit("s").greater_than(0).at_most(86400.0);
   s.add_enum("log_level", "warn", {"debug", "info", "warn", "error", "off"}, "Least severe message logged");
   s.add_string("guidance_note", "", "Which guidance produced the results; printed under every table").required();
   s.add_section("timing", timing, "Rates of the camera, the tracker and the physics");

@@ -72,7 +72,7 @@ ParameterSchema keep_clear_schema() {
 ParameterSchema randomiser_schema() {
   ParameterSchema s;
   s.add_enum("kind", "box", {"box", "cylinder"}, "Shape of the drawn obstacles");
-  s.add_int("count", 0, "How many obstacles to draw").at_least(0).required();
+  s.add_int("count", 0, "How many obstacles to draw").range(0, 10000).required();
   s.add_points("region", {}, "Axis-aligned region [[x_min, y_min], [x_max, y_max]] holding every outline entirely")
       .unit("m")
       .length(2, 2)

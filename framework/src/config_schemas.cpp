@@ -8,13 +8,16 @@ namespace saferpath {
 
 ParameterSchema camera_schema() {
   ParameterSchema s;
-  s.add_double("fx", 0, "Focal length along u").unit("px").greater_than(0).required();
-  s.add_double("fy", 0, "Focal length along v").unit("px").greater_than(0).required();
+  s.add_double("fx", 0, "Focal length along u").unit("px").greater_than(0).at_most(1e5).required();
+  s.add_double("fy", 0, "Focal length along v").unit("px").greater_than(0).at_most(1e5).required();
   s.add_double("cx", 0, "Principal point u (pixel centres at integers)").unit("px").required();
   s.add_double("cy", 0, "Principal point v").unit("px").required();
-  s.add_doubles("distortion", {0, 0, 0, 0, 0}, "OpenCV distortion k1, k2, p1, p2, k3").length(5, 5);
-  s.add_int("image_width", 0, "Image width the intrinsics refer to").unit("px").at_least(1).required();
-  s.add_int("image_height", 0, "Image height the intrinsics refer to").unit("px").at_least(1).required();
+  s.add_doubles("distortion", {0, 0, 0, 0, 0},
+                "OpenCV distortion k1, k2, p1, p2, k3 (real lenses: |k| below ~10; larger ones only fold the image)")
+      .length(5, 5)
+      .range(-100.0, 100.0);
+  s.add_int("image_width", 0, "Image width the intrinsics refer to").unit("px").range(1, 8192).required();
+  s.add_int("image_height", 0, "Image height the intrinsics refer to").unit("px").range(1, 8192).required();
   s.add_double("mount_height", 0, "Height of the optical centre above the ground").unit("m").greater_than(0).required();
   s.add_double("x_offset", 0.0, "Optical centre forward of the robot origin").unit("m");
   s.add_double("y_offset", 0.0, "Optical centre left of the robot origin").unit("m");
@@ -60,7 +63,7 @@ ParameterSchema pipeline_schema() {
 ParameterSchema pipeline_document_schema() {
   ParameterSchema s;
   s.add_strings("plugin_paths", {}, "Extra folders searched for plugin libraries (relative to this file)");
-  s.add_int("seed", 0, "Run seed; every random stream derives from it").at_least(0);
+  s.add_int("seed", 0, "Run seed; every random stream derives from it").range(0, 9007199254740992.0);
   s.add_enum("log_level", "warn", {"debug", "info", "warn", "error", "off"}, "Least severe message logged");
   s.add_section("robot", robot_schema(), "The robot (usually `extends: ../robots/NAME.yaml`)").required();
   s.add_section("pipeline", pipeline_schema(), "One plugin per stage").required();

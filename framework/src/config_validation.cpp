@@ -85,14 +85,10 @@ bool parse_bool(const ConfigNode& node, bool& out) {
 // Checks a number against the spec's bounds; returns the rule it breaks or "".
 std::string bound_violation(const ParameterSpec& spec, double v) {
   if (!std::isfinite(v)) return "must be a finite number";
-  if (spec.lower()) {
-    if (spec.lower_exclusive() ? !(v > *spec.lower()) : !(v >= *spec.lower()))
-      return "out of range: must be in " + spec.bounds_text();
-  }
-  if (spec.upper()) {
-    if (spec.upper_exclusive() ? !(v < *spec.upper()) : !(v <= *spec.upper()))
-      return "out of range: must be in " + spec.bounds_text();
-  }
+  const double lo = spec.checked_lower(), hi = spec.checked_upper();
+  const bool below = spec.lower() && spec.lower_exclusive() ? !(v > lo) : !(v >= lo);
+  const bool above = spec.upper() && spec.upper_exclusive() ? !(v < hi) : !(v <= hi);
+  if (below || above) return "out of range: must be in " + spec.bounds_text();
   return "";
 }
 
@@ -291,6 +287,9 @@ Parameters ParameterValidator::validate(const ConfigNode& node, const ParameterS
               item_fail("wrong type: expected a point [x, y] of two numbers");
             } else if (!std::isfinite(x) || !std::isfinite(y)) {
               item_fail("must be finite");
+            } else if (const std::string broken = bound_violation(spec, std::abs(x) > std::abs(y) ? x : y);
+                       !broken.empty()) {
+              item_fail(broken + " (each coordinate)");
             } else {
               points.push_back({x, y});
             }

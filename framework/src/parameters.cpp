@@ -122,11 +122,29 @@ std::string quote_if_needed(const std::string& s) {
 
 }  // namespace
 
+namespace {
+
+bool is_numeric(ParamType t) {
+  return t == ParamType::kInt || t == ParamType::kDouble || t == ParamType::kDoubles || t == ParamType::kPoints;
+}
+
+}  // namespace
+
+double ParameterSpec::checked_lower() const {
+  if (lower_) return *lower_;
+  return is_numeric(type_) ? -kDefaultParameterMagnitude : -std::numeric_limits<double>::infinity();
+}
+
+double ParameterSpec::checked_upper() const {
+  if (upper_) return *upper_;
+  return is_numeric(type_) ? kDefaultParameterMagnitude : std::numeric_limits<double>::infinity();
+}
+
 std::string ParameterSpec::bounds_text() const {
-  if (!lower_ && !upper_) return "";
-  std::string out = lower_ ? (lower_exclusive_ ? "(" : "[") + number_text(*lower_) : std::string("(-inf");
+  if (!is_numeric(type_)) return "";
+  std::string out = (lower_ && lower_exclusive_ ? "(" : "[") + number_text(checked_lower());
   out += ", ";
-  out += upper_ ? number_text(*upper_) + (upper_exclusive_ ? ")" : "]") : std::string("inf)");
+  out += number_text(checked_upper()) + (upper_ && upper_exclusive_ ? ")" : "]");
   return out;
 }
 

@@ -179,6 +179,28 @@ TEST(Cli, ASignalEndsARunWithItsFinishedTrialsSavedAndTheResumeCommand) {
   fs::remove_all(out);
 }
 
+TEST(Cli, SizesExtentsAndCoefficientsHaveBoundsAndWhatValidatesRunsOrFailsInOurWords) {
+  const std::string smoke = source("configs/experiments/smoke_corridor.yaml");
+  const auto refused = [&](const std::string& set, const std::string& rule) {
+    const Result r = run("validate " + smoke + " --set '" + set + "'");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(rule), std::string::npos) << r.output;
+  };
+  // Each of these validated before and then ate memory, hung or failed inside OpenCV.
+  refused("methods.baseline.pipeline.guidance.waypoints=100000000", "out of range: must be in [1, 1000]");
+  refused("robot.camera.image_width=2000000000", "image_width = '2000000000': out of range: must be in [1, 8192]");
+  refused("robot.camera.distortion=[2147483647, 0, 0, 0, 0]", "distortion[0] = '2147483647': out of range");
+  refused("scene.randomisers=[{kind: box, count: 3, region: [[1.0, 0.4], [1.2e8, 1.15]]}]",
+          "out of range: must be in [-1000000, 1000000] (each coordinate)");
+  // Within the bounds but too large for the solvability check's grid: our own message, exit 4.
+  const Result wide = run("run " + smoke + " --trials 1 --quiet --out " +
+                          (std::filesystem::temp_directory_path() / "saferpath_cli_wide").string() +
+                          " --set 'scene.randomisers=[{kind: box, count: 3, region: [[1.0, 0.4], [5e5, 1.15]]}]'");
+  EXPECT_EQ(wide.code, 4) << wide.output;
+  EXPECT_NE(wide.output.find("cells, more than 5e+07: keep the scene's obstacles"), std::string::npos) << wide.output;
+  std::filesystem::remove_all(std::filesystem::temp_directory_path() / "saferpath_cli_wide");
+}
+
 TEST(Cli, DryRunRunsThePipeline) {
   const Result r = run("dry-run " + source("configs/pipelines/minimal.yaml") + " --frames 3");
   EXPECT_EQ(r.code, 0) << r.output;

@@ -86,12 +86,18 @@ TEST(Validation, OutOfRange) {
   expect_one(problems("refiner: {plugin: probe, needed: 1, iterations: 0}\n"), 1, 49, "refiner.iterations", "0",
              "must be in [1, 1000]");
   expect_one(problems("refiner: {plugin: probe, needed: 1, gain: 0}\n"), 1, 43, "refiner.gain", "0",
-             "must be in (0, inf)");
+             "must be in (0, 1000000]");  // an open side is held to the default magnitude
   expect_one(problems("refiner: {plugin: probe, needed: 1, weights: [1, -2, 3]}\n"), 1, 50, "refiner.weights[1]", "-2",
-             "must be in [0, inf)");
+             "must be in [0, 1000000]");
   expect_one(problems("refiner: {plugin: probe, needed: 1, weights: [1, 2]}\n"), 1, 46, "refiner.weights", "[1, 2]",
              "must have 3 items");
   expect_one(problems("refiner: {plugin: probe, needed: .nan}\n"), 1, 34, "refiner.needed", ".nan", "finite");
+  // The default magnitude holds a side the parameter leaves open, and only that side.
+  expect_one(problems("refiner: {plugin: probe, needed: 1, gain: 1000001}\n"), 1, 43, "refiner.gain", "1000001",
+             "must be in (0, 1000000]");
+  EXPECT_TRUE(problems("refiner: {plugin: probe, needed: 1, gain: 1000000}\n").empty());
+  expect_one(problems("refiner: {plugin: probe, needed: -1000001}\n"), 1, 34, "refiner.needed", "-1000001",
+             "must be in [-1000000, 1000000]");
 }
 
 TEST(Validation, EnumChoices) {

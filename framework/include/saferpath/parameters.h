@@ -42,6 +42,11 @@ class Parameters;
 struct PluginBlock;
 ConfigNode to_config_node(const Parameters& parameters);
 
+// Numbers (int, double, lists of numbers, points) with no declared bound on a side are held to
+// this magnitude on that side: a size, extent or coefficient far beyond it only exhausts memory
+// or trips a library's assertion. Declare a wider bound (e.g. a seed's) where one is meant.
+inline constexpr double kDefaultParameterMagnitude = 1e6;
+
 // One declared parameter. Built fluently: schema.add_double("gain", 1.0, "...").unit("1/s").at_least(0);
 class ParameterSpec {
  public:
@@ -71,8 +76,13 @@ class ParameterSpec {
   bool is_required() const { return required_; }
   // optional() was called: an absent value (a section too) is left out, not defaulted.
   bool is_optional() const { return optional_; }
+  // The declared bounds (none when not declared).
   std::optional<double> lower() const { return lower_; }
   std::optional<double> upper() const { return upper_; }
+  // The bounds validation applies to a number: the declared ones, else -/+
+  // kDefaultParameterMagnitude (inclusive) for numeric types; -/+inf for the others.
+  double checked_lower() const;
+  double checked_upper() const;
   bool lower_exclusive() const { return lower_exclusive_; }
   bool upper_exclusive() const { return upper_exclusive_; }
   std::size_t min_length() const { return min_length_; }
@@ -82,9 +92,9 @@ class ParameterSpec {
   InterfaceKind plugin_interface() const { return plugin_interface_; }
   const std::string& default_plugin() const { return default_plugin_; }
 
-  // "[0, inf)", "(0, 1]", "one of: a, b", "2..8 items" — empty when unconstrained.
+  // "[0, 1e+06]", "(0, 1]", "one of: a, b", "2..8 items" — empty when unconstrained.
   std::string constraint_text() const;
-  // The numeric bounds alone, "[0, inf)"; "" when unbounded.
+  // The numeric bounds validation applies, "[0, 1e+06]"; "" for types without bounds.
   std::string bounds_text() const;
   // The list length rule alone, "3 items", ">= 1 items", "2..8 items"; "" when any length.
   std::string length_text() const;

@@ -18,7 +18,7 @@ class ExploreGuidance final : public GuidanceSource {
  public:
   static ParameterSchema schema() {
     ParameterSchema s;
-    s.add_int("waypoints", 8, "K: waypoints emitted ahead of the robot each frame").at_least(1);
+    s.add_int("waypoints", 8, "K: waypoints emitted ahead of the robot each frame").range(1, 1000);
     s.add_double("spacing", 0.25, "Straight-line distance between consecutive waypoints").unit("m").greater_than(0);
     s.add_double("nominal_speed", 0.0, "dt = spacing / nominal_speed (0 = the robot's max linear velocity)").unit("m/s").at_least(0);
     s.add_double("max_curvature", 1.0, "Bound on the arcs' curvature (spacing * max_curvature must be < 2)").unit("1/m").greater_than(0);

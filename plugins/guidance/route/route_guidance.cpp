@@ -34,7 +34,7 @@ class RouteGuidance final : public GuidanceSource {
     s.add_double("goal_bias", 0.05, "Probability of sampling the goal").range(0, 1);
     s.add_bool("simplify", true, "Shorten and smooth the route with OMPL's PathSimplifier (re-checked for clearance)");
     s.add_double("interpolation_step", 0.05, "Spacing of the stored route's points").unit("m").greater_than(0);
-    s.add_int("waypoints", 8, "K: waypoints emitted ahead of the robot each frame").at_least(1);
+    s.add_int("waypoints", 8, "K: waypoints emitted ahead of the robot each frame").range(1, 1000);
     s.add_double("spacing", 0.25, "Straight-line distance between consecutive waypoints").unit("m").greater_than(0);
     s.add_double("nominal_speed", 0.0, "dt = spacing / nominal_speed (0 = the robot's max linear velocity)").unit("m/s").at_least(0);
     s.add_double("search_window", 2.0, "Progress search window ahead of the current progress").unit("m").greater_than(0);
