@@ -25,7 +25,7 @@ commands:
                                     run a pipeline over synthetic frames with a kinematic robot
   run EXPERIMENT [--seeds evaluation|tuning] [--trials N] [--jobs J] [--workers processes|threads] [--out DIR] [--resume] [--quiet] [--set k=v ...]
                                     run an experiment in the simulator; print its table
-  replay FILE --images DIR [--odom CSV] [--out DIR] [--video] [--frame-rate HZ] [--control-rate HZ] [--set k=v ...]
+  replay FILE --images DIR [--odom CSV] [--out DIR] [--video] [--strict] [--frame-rate HZ] [--control-rate HZ] [--set k=v ...]
                                     run a pipeline over recorded frames; write overlay images (and a video)
   topomap record EXPERIMENT --out DIR [--trial I] [--seeds evaluation|tuning] [--set k=v ...]
                                     record trial I's topological map on the prior layer (the experiment's topomap: recorder)
@@ -66,7 +66,7 @@ int run(const std::vector<std::string>& words) {
     return saferpath::cli::run(parse_arguments(rest(1), {"--set", "--seeds", "--trials", "--jobs", "--workers", "--out"}, {"--resume", "--quiet"}));
   if (command == "replay")
     return replay(parse_arguments(rest(1), {"--set", "--images", "--odom", "--out", "--frame-rate", "--control-rate"},
-                                  {"--video"}));
+                                  {"--video", "--strict"}));
   if (command == "topomap" && sub == "record")
     return topomap_record(parse_arguments(rest(2), {"--set", "--trial", "--out", "--seeds"}, {}));
   if (command == "dataset" && sub == "generate")

@@ -30,9 +30,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The frame as the pipeline wants it: RGB at the camera's resolution.
+// The frame as the pipeline wants it: RGB at the camera's resolution. Throws
+// std::runtime_error naming the file when it cannot be read or decoded (also when its header
+// claims more pixels than OpenCV decodes).
 cv::Mat load_frame(const std::string& path, const CameraModel& camera, Logger& logger, bool& warned) {
-  const cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
+  cv::Mat bgr;
+  try {
+    bgr = cv::imread(path, cv::IMREAD_COLOR);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error("cannot decode the image " + path + " (OpenCV refused it: " + e.err + ")");
+  }
   if (bgr.empty()) throw std::runtime_error("cannot read the image " + path);
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
@@ -47,12 +54,22 @@ cv::Mat load_frame(const std::string& path, const CameraModel& camera, Logger& l
   return rgb;
 }
 
+// What replay shows for a frame it could not read: a grey image saying so.
+cv::Mat unreadable_overlay(const CameraModel& camera, const std::string& file) {
+  cv::Mat image(std::max(camera.height(), 120), std::max(camera.width(), 320), CV_8UC3, cv::Scalar(90, 90, 90));
+  cv::putText(image, "unreadable frame: stop", {8, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1);
+  cv::putText(image, fs::path(file).filename().string(), {8, 50}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1);
+  return image;
+}
+
 }  // namespace
 
 int replay(const Arguments& args) {
   if (args.positional.size() != 1) throw UsageError("replay takes one PIPELINE file");
   if (!args.has("--images")) throw UsageError("replay needs --images DIR (the recorded frames)");
-  const std::vector<std::string> frames = list_frames(args.value("--images"));
+  const FrameList listed = list_frames(args.value("--images"));
+  const std::vector<std::string>& frames = listed.frames;
+  const bool strict = args.has("--strict");
   std::vector<RobotState> odometry;
   if (args.has("--odom")) {
     odometry = read_odometry_csv(args.value("--odom"));
@@ -85,14 +102,40 @@ int replay(const Arguments& args) {
   const long ticks_per_frame = std::max(1L, static_cast<long>(std::lround(control_rate / frame_rate)));
   const double control_dt = 1.0 / (frame_rate * static_cast<double>(ticks_per_frame));
   bool warned = false;
-  int failures = 0;
+  int failures = 0, unreadable = 0;
+  for (const std::string& s : listed.skipped) {
+    if (strict) throw std::runtime_error("--strict: " + s);
+    log.warn("skipped ", s);
+  }
+  cv::Size video_size;
   for (std::size_t k = 0; k < frames.size(); ++k) {
     if (!odometry.empty()) state = odometry[k];
     Observation obs;
     obs.sequence = k;
     obs.time = odometry.empty() ? static_cast<double>(k) / frame_rate : state.time;
     state.time = obs.time;
-    obs.rgb = load_frame(frames[k], robot.camera, log, warned);
+    try {
+      obs.rgb = load_frame(frames[k], robot.camera, log, warned);
+    } catch (const std::runtime_error& e) {
+      if (strict) throw std::runtime_error(std::string("--strict: ") + e.what());
+      // A safe stop for this frame: no command but zero, the reason in the log and frames.csv.
+      ++unreadable;
+      log.warn("frame ", k, ": ", e.what(), "; stopping for this frame (--strict makes this an error)");
+      char name[32];
+      std::snprintf(name, sizeof(name), "frame_%05zu.png", k);
+      cv::Mat overlay = unreadable_overlay(robot.camera, frames[k]);
+      if (video_size.area() > 0) cv::resize(overlay, overlay, video_size);
+      if (!cv::imwrite((out / name).string(), overlay)) throw std::runtime_error("cannot write " + (out / name).string());
+      if (video) video->write(overlay);
+      std::string reason = e.what();
+      std::replace(reason.begin(), reason.end(), '"', '\'');
+      csv << k << "," << fs::path(frames[k]).filename().string() << "," << obs.time << "," << state.pose.x << ","
+          << state.pose.y << "," << state.pose.theta << ",unreadable,0,0,0,-,stop,0,0,0,0,0,0,\"" << reason << "\"\n";
+      std::printf("frame %zu %s t=%.2fs unreadable: decision=stop cmd=(0.000 m/s, 0.000 rad/s)\n", k,
+                  fs::path(frames[k]).filename().c_str(), obs.time);
+      if (odometry.empty()) state.v = state.omega = 0.0;  // stopped: the pose stays
+      continue;
+    }
     obs.state = state;
     const FrameReport& f = pipeline.on_frame(obs);
     failures += f.stage_failed ? 1 : 0;
@@ -113,6 +156,7 @@ int replay(const Arguments& args) {
         video = std::make_unique<cv::VideoWriter>(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), frame_rate,
                                                   overlay.size());
         if (!video->isOpened()) throw std::runtime_error("cannot open the video " + path + " (MJPG)");
+        video_size = overlay.size();
       }
       video->write(overlay);
     }
@@ -136,7 +180,9 @@ int replay(const Arguments& args) {
     const auto stage = static_cast<PipelineStage>(s);
     std::printf(" %s %.3f/%.3f", to_string(stage), 1e3 * t.quantile(stage, 0.5), 1e3 * t.quantile(stage, 0.99));
   }
-  std::printf("\n%d frame(s) with a failed stage; wrote %s (frame_*.png, frames.csv%s)\n", failures,
+  std::printf("\n%d frame(s) with a failed stage, %d unreadable frame(s) (stopped), %zu skipped entr%s; wrote %s "
+              "(frame_*.png, frames.csv%s)\n",
+              failures, unreadable, listed.skipped.size(), listed.skipped.size() == 1 ? "y" : "ies",
               out.string().c_str(), video ? ", replay.avi" : "");
   return with_load_failures(registry, kExitOk);
 }

@@ -49,16 +49,29 @@ bool natural_less(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-std::vector<std::string> list_frames(const std::string& folder) {
+FrameList list_frames(const std::string& folder) {
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) throw UsageError("--images " + folder + ": not a folder");
   std::vector<std::string> names;
-  for (const fs::directory_entry& e : fs::directory_iterator(folder, ec))
-    if (e.is_regular_file() && is_image(e.path())) names.push_back(e.path().filename().string());
+  FrameList out;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {
+    if (!is_image(e.path())) continue;
+    std::error_code status;
+    if (e.is_regular_file(status)) {  // follows symbolic links
+      names.push_back(e.path().filename().string());
+    } else if (e.is_symlink(status)) {
+      out.skipped.push_back(e.path().string() + ": a symbolic link to nothing readable (" +
+                            fs::read_symlink(e.path(), status).string() + ")");
+    } else if (e.is_directory(status)) {
+      out.skipped.push_back(e.path().string() + ": a folder, not an image file");
+    } else {
+      out.skipped.push_back(e.path().string() + ": not a regular file");
+    }
+  }
   if (names.empty()) throw UsageError("--images " + folder + ": no .png, .jpg or .bmp images in the folder");
   std::sort(names.begin(), names.end(), natural_less);
-  std::vector<std::string> out;
-  for (const std::string& n : names) out.push_back((fs::path(folder) / n).string());
+  std::sort(out.skipped.begin(), out.skipped.end());
+  for (const std::string& n : names) out.frames.push_back((fs::path(folder) / n).string());
   return out;
 }
 

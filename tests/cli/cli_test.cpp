@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -310,6 +311,71 @@ TEST(Cli, ReplayRunsTheLearnedModelsAndWritesAVideo) {
   EXPECT_NE(r.output.find("resizing every frame to the camera's resolution"), std::string::npos) << r.output;
   EXPECT_TRUE(std::filesystem::exists(out / "frame_00005.png"));
   EXPECT_GT(std::filesystem::file_size(out / "replay.avi"), 1000u);
+}
+
+// A PNG whose header claims `width` x `height` pixels (and holds no image data).
+void write_png_header(const std::filesystem::path& file, std::uint32_t width, std::uint32_t height) {
+  const auto crc32 = [](const std::string& bytes) {
+    std::uint32_t c = 0xffffffffu;
+    for (unsigned char b : bytes) {
+      c ^= b;
+      for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+    }
+    return c ^ 0xffffffffu;
+  };
+  const auto be32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+                       static_cast<char>(v)};
+  };
+  const std::string ihdr = "IHDR" + be32(width) + be32(height) + std::string("\x08\x02\x00\x00\x00", 5);
+  const std::string idat = "IDAT" + std::string("\x78\x9c\x03\x00\x00\x00\x00\x01", 8);  // libpng reads up to here
+  const std::string iend = "IEND";
+  std::ofstream(file, std::ios::binary) << std::string("\x89PNG\r\n\x1a\n", 8) << be32(13) << ihdr << be32(crc32(ihdr))
+                                        << be32(8) << idat << be32(crc32(idat)) << be32(0) << iend << be32(crc32(iend));
+}
+
+TEST(Cli, ReplaySkipsUnreadableFramesWithAReasonUnlessStrict) {
+  namespace fs = std::filesystem;
+  const std::string minimal = source("configs/pipelines/minimal.yaml");
+  const auto images = frames_folder("replay_unreadable", 3);  // img_0, img_5, img_10 (.bmp)
+  std::ofstream(images / "img_1.png") << "not an image";
+  write_png_header(images / "img_2.png", 65535, 65535);  // 4.3 G pixels: OpenCV refuses to decode it
+  fs::create_directories(images / "img_3.png");
+  fs::create_symlink(images / "gone.png", images / "img_4.png");
+  const fs::path out = fs::temp_directory_path() / "saferpath_cli_test" / "replay_unreadable_out";
+  fs::remove_all(out);
+  const Result r = run("replay " + minimal + " --images " + images.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("skipped " + (images / "img_3.png").string() + ": a folder"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("skipped " + (images / "img_4.png").string() + ": a symbolic link to nothing readable"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("cannot read the image " + (images / "img_1.png").string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("cannot decode the image " + (images / "img_2.png").string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 unreadable frame(s) (stopped), 2 skipped entries"), std::string::npos) << r.output;
+  std::ifstream csv(out / "frames.csv");
+  std::string line, all;
+  int rows = 0, stops = 0;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    ++rows;
+    stops += line.find(",unreadable,0,0,0,-,stop,0,0,") != std::string::npos ? 1 : 0;
+  }
+  EXPECT_EQ(rows, 5);  // every frame has its row, the unreadable ones a stop
+  EXPECT_EQ(stops, 2);
+  EXPECT_TRUE(fs::exists(out / "frame_00001.png"));
+  const Result strict = run("replay " + minimal + " --images " + images.string() + " --out " + out.string() + " --strict");
+  EXPECT_EQ(strict.code, 4) << strict.output;
+  EXPECT_NE(strict.output.find("--strict: " + (images / "img_3.png").string()), std::string::npos) << strict.output;
+  fs::remove_all(images / "img_3.png");
+  fs::remove(images / "img_4.png");
+  const Result strict_frame =
+      run("replay " + minimal + " --images " + images.string() + " --out " + out.string() + " --strict");
+  EXPECT_EQ(strict_frame.code, 4) << strict_frame.output;
+  EXPECT_NE(strict_frame.output.find("--strict: cannot read the image " + (images / "img_1.png").string()),
+            std::string::npos)
+      << strict_frame.output;
+  fs::remove_all(out);
 }
 
 TEST(Cli, ReplayRefusesMissingOrMismatchedInputs) {
