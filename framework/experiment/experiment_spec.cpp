@@ -129,6 +129,7 @@ ExperimentDocument load_experiment(const std::string& path, const std::vector<st
   ExperimentSpec& s = doc.spec;
   s.name = p.get_string("name");
   s.description = p.get_string("description");
+  s.overrides = overrides;
   s.evaluation_seed = static_cast<std::uint64_t>(p.get_int("seed"));
   s.has_tuning_seed = p.has("tuning_seed");
   if (s.has_tuning_seed) {

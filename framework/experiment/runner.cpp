@@ -19,6 +19,7 @@
 
 #include "saferpath/config_validation.h"
 #include "saferpath/experiment/figures.h"
+#include "saferpath/experiment/progress_line.h"
 #include "saferpath/experiment/records.h"
 #include "saferpath/experiment/topomap_recording.h"
 #include "saferpath/version.h"
@@ -131,22 +132,28 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
   const auto start = std::chrono::steady_clock::now();
   auto last_report = start;
 
+  // Methods finished per trial (resumed ones included): a trial is done when all are.
+  std::vector<int> methods_done(trial_count, 0);
+  for (const TrialRecord& r : records)
+    if (r.trial >= 0 && static_cast<std::size_t>(r.trial) < trial_count) ++methods_done[static_cast<std::size_t>(r.trial)];
+  std::size_t last_width = 0;
   const auto report = [&](bool final_line) {
     if (options.quiet) return;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double fraction = tasks.empty() ? 1.0 : static_cast<double>(written) / tasks.size();
     const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0.0;
-    std::ostringstream line;
-    line << "[" << written << "/" << tasks.size() << "] " << static_cast<int>(elapsed) << " s, ETA "
-         << static_cast<int>(eta) << " s;";
-    for (const MethodSpec& m : spec.methods) {
-      const auto& [s, n] = tally[m.name];
-      line << " " << m.label << " " << (n ? 100 * s / n : 0) << "% (" << n << ")";
-    }
+    int trials_done = 0;
+    for (int n : methods_done) trials_done += n == static_cast<int>(spec.methods.size()) ? 1 : 0;
+    std::vector<MethodProgress> methods;
+    for (const MethodSpec& m : spec.methods) methods.push_back({m.name, tally[m.name].first, tally[m.name].second});
+    const std::string line = progress_line(trials_done, spec.trials, elapsed, eta, written > 0, methods);
     if (options.progress_bar) {
-      progress << "\r" << line.str() << (final_line ? "\n" : "") << std::flush;
+      // Redrawn in place: blank what a longer previous line left.
+      progress << "\r" << line << std::string(last_width > line.size() ? last_width - line.size() : 0, ' ')
+               << (final_line ? "\n" : "") << std::flush;
+      last_width = line.size();
     } else {
-      progress << line.str() << "\n" << std::flush;
+      progress << line << "\n" << std::flush;
     }
   };
 
@@ -185,6 +192,7 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
       timing_file.append(to_json_line(w.timings));
       tally[w.record.method].first += w.record.success ? 1 : 0;
       tally[w.record.method].second += 1;
+      ++methods_done[static_cast<std::size_t>(w.record.trial)];
       records.push_back(w.record);
       timings.push_back(w.timings);
       finished[written].reset();
@@ -293,6 +301,7 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
 
   result.summaries = summarize(spec, records, timings);
   write_text_file(out / "summary.csv", summary_csv(result.summaries));
+  write_text_file(out / "trials.csv", trials_csv(records));
   write_text_file(out / "summary.md", summary_markdown(spec, result.summaries));
   if (options.figures && spec.paths_figure)
     for (const MethodSpec& m : spec.methods)

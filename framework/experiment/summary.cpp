@@ -202,6 +202,11 @@ std::string summary_markdown(const ExperimentSpec& spec, const std::vector<Metho
         << " trials have a collision-free way to success for the robot (2 cm grid over the whole world, "
            "unseen obstacles included).\n";
   out << "\nGuidance: " << spec.guidance_note << "\n";
+  if (!spec.overrides.empty()) {
+    out << "\nOverrides applied to the experiment file:";
+    for (const std::string& o : spec.overrides) out << " `--set " << o << "`";
+    out << "\n";
+  }
   return out.str();
 }
 

@@ -11,6 +11,7 @@
 
 #include "saferpath/config_error.h"
 #include "saferpath/experiment/paired_statistics.h"
+#include "saferpath/experiment/progress_line.h"
 #include "saferpath/experiment/records.h"
 #include "saferpath/experiment/runner.h"
 #include "saferpath/experiment/trial.h"
@@ -137,6 +138,49 @@ std::string error_of(F f) {
     return e.what();
   }
   return "";
+}
+
+TEST_F(Runner, TrialsCsvIsTheRecordsAsATableAndTheSummaryNamesTheOverrides) {
+  const ExperimentDocument doc = load({"trials=2", "time_limit=65"});
+  run(doc, "csv", 1);
+  const std::vector<TrialRecord> records = read_trial_records((dir_ / "csv" / "trials.jsonl").string());
+  std::istringstream csv(read(dir_ / "csv" / "trials.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "trial,method,outcome,success,time_s,path_length_m,collisions,min_clearance_m,final_x_m,final_y_m,"
+                  "final_yaw_rad,emergency_activations,failed_frames,solvable,seed");
+  for (const TrialRecord& r : records) {
+    ASSERT_TRUE(std::getline(csv, line));
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+    ASSERT_EQ(cells.size(), 15u) << line;
+    EXPECT_EQ(std::stoi(cells[0]), r.trial);
+    EXPECT_EQ(cells[1], r.method);
+    EXPECT_EQ(cells[2], r.outcome);
+    EXPECT_NEAR(std::stod(cells[5]), r.path_length, 1e-9 * (1 + r.path_length));
+    EXPECT_NEAR(std::stod(cells[8]), r.final_pose.x, 1e-8);
+    EXPECT_EQ(std::stoull(cells[14]), r.seed);
+  }
+  EXPECT_FALSE(std::getline(csv, line));
+  EXPECT_NE(read(dir_ / "csv" / "summary.md").find("Overrides applied to the experiment file: `--set trials=2` "
+                                                   "`--set time_limit=65`"),
+            std::string::npos);
+}
+
+TEST(ProgressLine, CountsTrialsNotPairsHasNoEtaBeforeAResultAndFitsEightyColumns) {
+  const std::vector<MethodProgress> two{{"baseline", 1, 3}, {"saferpath", 3, 3}};
+  EXPECT_EQ(progress_line(3, 20, 41.2, 250.0, true, two), "[3/20 trials] 41 s, ETA 4 min; baseline 33% saferpath 100%");
+  EXPECT_EQ(progress_line(0, 20, 0.4, 0.0, false, {{"baseline", 0, 0}}), "[0/20 trials] 0 s, ETA -; baseline -");
+  EXPECT_EQ(duration_text(7265), "2 h 01 min");
+  // Three long method names: short names, and never more than 79 characters.
+  const std::vector<MethodProgress> long_names{{"gnm_baseline_with_the_upstream_controller", 0, 2},
+                                               {"gnm_tracked_by_the_mpc_control_row", 1, 2},
+                                               {"saferpath_on_the_sim_trained_gnm", 2, 2}};
+  const std::string line = progress_line(2, 50, 30, 700, true, long_names);
+  EXPECT_EQ(line, "[2/50 trials] 30 s, ETA 12 min; m1 0% m2 50% m3 100%");
+  std::vector<MethodProgress> many(30, MethodProgress{"m", 1, 1});
+  EXPECT_EQ(progress_line(1, 1, 1, 0, true, many).size(), 79u);
 }
 
 TEST_F(Runner, AFolderAnotherRunHoldsIsRefused) {

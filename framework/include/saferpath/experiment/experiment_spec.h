@@ -61,6 +61,7 @@ struct TopomapSpec {
 struct ExperimentSpec {
   std::string name;
   std::string description;
+  std::vector<std::string> overrides;  // the `--set` assignments applied, in order (summary.md lists them)
   std::uint64_t seed = 0;       // the seed base of this run: evaluation_seed or tuning_seed
   SeedSet seed_set = SeedSet::kEvaluation;
   std::uint64_t evaluation_seed = 0;
