@@ -107,7 +107,7 @@ class Resolver {
     return node;
   }
 
- private:
+  // Resolves every `extends:` in `node`, relative paths against `dir`.
   void resolve(ConfigNode& node, const std::string& dir) {
     if (node.is_sequence()) {
       for (ConfigNode& item : node.items()) resolve(item, dir);
@@ -116,6 +116,11 @@ class Resolver {
     if (!node.is_map()) return;
     for (ConfigNode::Entry& e : node.entries())
       if (e.key != kExtendsKey) resolve(e.value, dir);
+    resolve_here(node, dir);
+  }
+
+ private:
+  void resolve_here(ConfigNode& node, const std::string& dir) {
     const ConfigNode* extends = node.find(kExtendsKey);
     if (extends == nullptr) return;
 
@@ -171,6 +176,8 @@ void ConfigLoader::apply_overrides(ConfigNode& root, const std::vector<std::stri
     } catch (const YAML::ParserException& e) {
       throw error_at(where, path, text, "value is not valid YAML: " + e.msg);
     }
+    // `extends:` in the value, as in any mapping; relative paths from the working directory.
+    Resolver().resolve(value, fs::current_path().string());
 
     std::vector<std::string> keys;
     std::stringstream parts(path);

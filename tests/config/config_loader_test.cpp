@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "saferpath/config_node.h"
 #include "test_registry.h"
 
@@ -154,6 +156,29 @@ TEST(ConfigLoader, OverridesSetNestedValuesAsYaml) {
   EXPECT_THROW(ConfigLoader::apply_overrides(n, {"novalue"}), ConfigError);
   EXPECT_THROW(ConfigLoader::apply_overrides(n, {"new.section.key.x=1"}), ConfigError);  // into a list
   EXPECT_THROW(ConfigLoader::apply_overrides(n, {"a..b=1"}), ConfigError);
+}
+
+TEST(ConfigLoader, AnOverrideValueMayExtendFilesRelativeToTheWorkingDirectory) {
+  TempDir dir;
+  dir.write("tracker.yaml", "plugin: pd\nlookahead: 7\n");
+  const std::string top = dir.write("top.yaml", "pipeline: {tracker: {plugin: mpc, horizon: 3}}\n");
+  ConfigNode n = ConfigLoader().load_file(top);
+  const std::filesystem::path before = std::filesystem::current_path();
+  std::filesystem::current_path(dir.path());
+  ConfigLoader::apply_overrides(n, {"pipeline.tracker={extends: tracker.yaml, max_v: 0.3}"});
+  std::string missing;
+  try {
+    ConfigLoader::apply_overrides(n, {"pipeline.mapper={extends: nowhere.yaml}"});
+  } catch (const ConfigError& e) {
+    missing = e.what();
+  }
+  std::filesystem::current_path(before);
+  EXPECT_EQ(at(n, "pipeline.tracker.plugin").text(), "pd");  // another plugin: replaced, not merged
+  EXPECT_EQ(at(n, "pipeline.tracker.lookahead").text(), "7");
+  EXPECT_EQ(at(n, "pipeline.tracker.max_v").text(), "0.3");
+  EXPECT_EQ(n.find("pipeline")->find("tracker")->find("horizon"), nullptr);
+  EXPECT_NE(missing.find("--set pipeline.mapper={extends: nowhere.yaml}"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("nowhere.yaml': file not found"), std::string::npos) << missing;
 }
 
 TEST(ConfigLoader, ANullOverrideRemovesTheKey) {
