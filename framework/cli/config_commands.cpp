@@ -25,7 +25,7 @@ bool is_experiment(const std::string& file) {
 
 int validate(const Arguments& args) {
   const std::string file = one_file(args, "validate");
-  PluginRegistry registry(Logger(LogLevel::kError));
+  PluginRegistry registry(Logger(LogLevel::kWarn));
   if (is_experiment(file)) {
     const experiment::ExperimentDocument doc = experiment::load_experiment(file, args.values("--set"), registry);
     std::cout << file << ": valid experiment '" << doc.spec.name << "'; " << doc.spec.trials << " trials; methods:";
@@ -43,7 +43,7 @@ int validate(const Arguments& args) {
 
 int config_dump(const Arguments& args) {
   const std::string file = one_file(args, "config dump");
-  PluginRegistry registry(Logger(LogLevel::kError));
+  PluginRegistry registry(Logger(LogLevel::kWarn));
   const Parameters resolved =
       is_experiment(file) ? experiment::load_experiment(file, args.values("--set"), registry).parameters
                           : load_pipeline_document(file, args.values("--set"), registry).parameters;

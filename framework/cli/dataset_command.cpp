@@ -11,7 +11,7 @@ namespace saferpath::cli {
 int dataset_generate(const Arguments& args) {
   if (args.positional.size() != 1) throw UsageError("dataset generate takes one CONFIG file");
   if (!args.has("--out")) throw UsageError("dataset generate needs --out DIR");
-  PluginRegistry registry(Logger(LogLevel::kError));
+  PluginRegistry registry(Logger(LogLevel::kWarn));
   std::vector<std::string> overrides = args.values("--set");
   if (args.has("--trajectories"))
     overrides.push_back("trajectories=" + std::to_string(args.integer("--trajectories", 1, 1, 100000)));

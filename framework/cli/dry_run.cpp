@@ -22,7 +22,7 @@ int dry_run(const Arguments& args) {
   const LoopRates rates = loop_rates(args);
   const double frame_rate = rates.frame_rate, control_rate = rates.control_rate;
 
-  PluginRegistry registry(Logger(LogLevel::kError));
+  PluginRegistry registry(Logger(LogLevel::kWarn));
   const PipelineDocument doc = load_pipeline_document(args.positional[0], args.values("--set"), registry);
   Logger logger(doc.log_level);
   Pipeline pipeline(doc.parameters.get_section("pipeline"), doc.robot, registry, logger, doc.seed);

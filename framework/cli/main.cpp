@@ -15,8 +15,8 @@ namespace {
 constexpr const char* kUsage = R"(usage: saferpath COMMAND [ARGS]
 
 commands:
-  plugins list                      list the plugins found on the plugin path
-  plugins describe NAME [--interface KIND]
+  plugins list [--config FILE]      list the plugins found on the plugin path (and FILE's plugin_paths)
+  plugins describe NAME [--interface KIND] [--config FILE]
                                     show a plugin's parameters (defaults, units, bounds)
   validate FILE [--set k=v ...]     check a pipeline file; every problem with file:line:column
   config dump FILE [--set k=v ...]  print the resolved config (extends expanded, defaults filled)
@@ -57,8 +57,9 @@ int run(const std::vector<std::string>& words) {
   }
   const std::string sub = words.size() > 1 ? words[1] : "";
   const auto rest = [&](std::size_t from) { return std::vector<std::string>(words.begin() + static_cast<long>(std::min(from, words.size())), words.end()); };
-  if (command == "plugins" && sub == "list") return plugins_list(parse_arguments(rest(2), {}, {}));
-  if (command == "plugins" && sub == "describe") return plugins_describe(parse_arguments(rest(2), {"--interface"}, {}));
+  if (command == "plugins" && sub == "list") return plugins_list(parse_arguments(rest(2), {"--config"}, {}));
+  if (command == "plugins" && sub == "describe")
+    return plugins_describe(parse_arguments(rest(2), {"--interface", "--config"}, {}));
   if (command == "config" && sub == "dump") return config_dump(parse_arguments(rest(2), {"--set"}, {}));
   if (command == "config" && sub == "reference") return config_reference(parse_arguments(rest(2), {}, {}));
   if (command == "validate") return validate(parse_arguments(rest(1), {"--set"}, {}));

@@ -80,7 +80,7 @@ int replay(const Arguments& args) {
   const LoopRates rates = loop_rates(args);
   const double frame_rate = rates.frame_rate, control_rate = rates.control_rate;
 
-  PluginRegistry registry(Logger(LogLevel::kError));
+  PluginRegistry registry(Logger(LogLevel::kWarn));
   const PipelineDocument doc = load_pipeline_document(args.positional[0], args.values("--set"), registry);
   Logger logger(doc.log_level);
   Logger log = logger.child("replay");

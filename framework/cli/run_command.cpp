@@ -50,7 +50,7 @@ std::string resume_command(const Arguments& args, const std::string& out) {
 
 int run(const Arguments& args) {
   if (args.positional.size() != 1) throw UsageError("run takes one EXPERIMENT file");
-  PluginRegistry registry(Logger(LogLevel::kError));
+  PluginRegistry registry(Logger(LogLevel::kWarn));
   const std::string seeds = args.value("--seeds", "evaluation");
   if (seeds != "evaluation" && seeds != "tuning")
     throw UsageError("--seeds must be 'evaluation' or 'tuning', not '" + seeds + "'");

@@ -15,7 +15,7 @@ int topomap_record(const Arguments& args) {
   const std::string seeds = args.value("--seeds", "evaluation");
   if (seeds != "evaluation" && seeds != "tuning")
     throw UsageError("--seeds must be 'evaluation' or 'tuning', not '" + seeds + "'");
-  PluginRegistry registry(Logger(LogLevel::kError));
+  PluginRegistry registry(Logger(LogLevel::kWarn));
   const experiment::ExperimentDocument doc = experiment::load_experiment(
       args.positional[0], args.values("--set"), registry,
       seeds == "tuning" ? experiment::SeedSet::kTuning : experiment::SeedSet::kEvaluation);

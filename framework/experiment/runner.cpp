@@ -24,6 +24,7 @@
 #include "saferpath/experiment/topomap_recording.h"
 #include "saferpath/version.h"
 #include "saferpath_git_revision.h"
+#include "file_digest.h"
 #include "results_lock.h"
 #include "text_files.h"
 #include "worker_processes.h"
@@ -317,11 +318,13 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
                              {"tuning_seed", spec.has_tuning_seed ? nlohmann::json(spec.tuning_seed) : nlohmann::json()},
                              {"trials", spec.trials},
                              {"trial_seeds", nlohmann::json::array()},
-                             {"plugin_libraries", options.plugin_libraries},
+                             {"plugin_libraries", nlohmann::json::array()},
                              {"jobs", jobs},
                              {"workers", options.workers == Workers::kProcesses ? "processes" : "threads"},
                              {"host_threads", std::thread::hardware_concurrency()}};
   for (int t = 0; t < spec.trials; ++t) manifest["trial_seeds"].push_back(trial_seed(spec.seed, t));
+  for (const std::string& library : options.plugin_libraries)
+    manifest["plugin_libraries"].push_back({{"path", library}, {"sha256", file_sha256(library)}});
   write_text_file(out / "manifest.json", manifest.dump(2) + "\n");
   return result;
 }

@@ -21,11 +21,30 @@ std::vector<std::string> plugin_paths_of(const ConfigNode& tree) {
   return out;
 }
 
+namespace {
+
+// Rewrites the tree's plugin_paths to absolute folders, so a resolved copy of the document (a
+// results folder's config.yaml) loads from anywhere. A folder that does not exist stays an
+// optional one (an example's build folder): the registry warns that it is missing.
+void resolve_plugin_paths(ConfigNode& tree) {
+  ConfigNode* paths = tree.find("plugin_paths");
+  if (paths == nullptr || !paths->is_sequence()) return;  // validation reports the wrong type
+  for (ConfigNode& item : paths->items()) {
+    if (!item.is_scalar() || item.text().empty()) continue;
+    fs::path p(item.text());
+    if (p.is_relative() && item.location().line > 0) p = fs::path(item.location().file).parent_path() / p;
+    item = ConfigNode::scalar(fs::absolute(p).lexically_normal().string(), item.location());
+  }
+}
+
+}  // namespace
+
 ValidatedDocument load_validated_document(const std::string& path, const std::vector<std::string>& overrides,
                                           PluginRegistry& registry, const ParameterSchema& schema) {
   ValidatedDocument doc;
   doc.tree = ConfigLoader().load_file(path);
   ConfigLoader::apply_overrides(doc.tree, overrides);
+  resolve_plugin_paths(doc.tree);
   registry.load_directories(PluginRegistry::search_path(plugin_paths_of(doc.tree)));
   doc.parameters = ParameterValidator(&registry).validate_or_throw(doc.tree, schema);
   return doc;

@@ -134,10 +134,19 @@ void PluginRegistry::load_library(const std::string& path) {
 }
 
 void PluginRegistry::load_directories(const std::vector<std::string>& directories) {
+  const std::string builtin = builtin_plugin_dir();
   for (const std::string& dir : directories) {
     std::error_code ec;
+    if (std::find(searched_.begin(), searched_.end(), dir) == searched_.end()) searched_.push_back(dir);
     if (dir.empty() || !fs::is_directory(dir, ec)) {
-      logger_.debug("plugin folder ", dir, " does not exist; skipped");
+      if (std::find(missing_.begin(), missing_.end(), dir) == missing_.end()) {
+        missing_.push_back(dir);
+        if (dir == builtin) {
+          logger_.debug("plugin folder ", dir, " does not exist; skipped");
+        } else {
+          logger_.warn("plugin folder '", dir, "' does not exist; skipped");
+        }
+      }
       continue;
     }
     std::vector<std::string> files;
@@ -177,6 +186,10 @@ const PluginInfo& PluginRegistry::get(InterfaceKind kind, const std::string& nam
   for (InterfaceKind other : kAllInterfaceKinds)
     if (other != kind && find(other, name) != nullptr)
       message += std::string("; '") + name + "' is a " + to_string(other) + " plugin";
+  if (!searched_.empty()) {
+    message += "; searched: " + join(searched_);
+    if (!missing_.empty()) message += " (missing: " + join(missing_) + ")";
+  }
   throw PluginError(message);
 }
 

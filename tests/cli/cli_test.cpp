@@ -71,6 +71,29 @@ TEST(Cli, PluginsListAndDescribe) {
   EXPECT_NE(typo.output.find("did you mean 'pd'?"), std::string::npos) << typo.output;
 }
 
+TEST(Cli, PluginSearchSaysWhereItLookedAndReadsAConfigsPluginPaths) {
+  namespace fs = std::filesystem;
+  // Another interface's plugin: named, with the --interface that finds it, and the folders searched.
+  const Result other = run("plugins describe mpc --interface refiner");
+  EXPECT_EQ(other.code, 3);
+  EXPECT_NE(other.output.find("no refiner plugin named 'mpc'; 'mpc' is a tracker plugin (--interface tracker); "
+                              "searched: "),
+            std::string::npos)
+      << other.output;
+  // A folder on SAFERPATH_PLUGIN_PATH that does not exist is said, not ignored.
+  const Result missing = run("validate " + source("configs/pipelines/minimal.yaml"), "/no/such/plugins");
+  EXPECT_EQ(missing.code, 0) << missing.output;
+  EXPECT_NE(missing.output.find("plugin folder '/no/such/plugins' does not exist; skipped"), std::string::npos)
+      << missing.output;
+  // --config: the plugins of a file's plugin_paths (here the fixture plugins' folder).
+  const fs::path fixtures = fs::path(SAFERPATH_FIXTURE_DIR) / "good";
+  const std::string config = write_temp("with_plugins.yaml", "plugin_paths: [" + fixtures.string() + "]\n");
+  const Result with = run("plugins list --config " + config);
+  EXPECT_NE(with.output.find("fixture_echo"), std::string::npos) << with.output;
+  EXPECT_EQ(run("plugins list").output.find("fixture_echo"), std::string::npos);
+  EXPECT_EQ(run("plugins describe fixture_echo --config " + config).code, 0);
+}
+
 TEST(Cli, ValidateRefusesBadConfigWithFileLineColumn) {
   const std::string bad = write_temp("bad.yaml",
                                      "robot: {extends: " + source("configs/robots/turtlebot3.yaml") +

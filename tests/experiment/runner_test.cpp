@@ -183,6 +183,48 @@ TEST(ProgressLine, CountsTrialsNotPairsHasNoEtaBeforeAResultAndFitsEightyColumns
   EXPECT_EQ(progress_line(1, 1, 1, 0, true, many).size(), 79u);
 }
 
+TEST_F(Runner, AResultsFolderConfigValidatesAndRerunsFromAnywhereAndTheManifestHashesThePlugins) {
+  // An experiment naming its plugin folder relative to itself.
+  const std::string plugins = fs::relative(SAFERPATH_BUILD_PLUGIN_DIR, dir_).string();
+  const fs::path file = dir_ / "relative.yaml";
+  std::ofstream(file) << "extends: " << SAFERPATH_SOURCE_DIR << "/configs/experiments/smoke_corridor.yaml\n"
+                      << "plugin_paths: [" << plugins << "]\ntrials: 1\n";
+  const ExperimentDocument doc = load_experiment(file.string(), {}, registry_);
+  RunOptions o;
+  o.out_dir = (dir_ / "first").string();
+  o.quiet = true;
+  o.plugin_libraries = {registry_.libraries().front().path};
+  std::ostringstream ignored;
+  run_experiment(doc, registry_, o, ignored);
+  const std::string config = read(dir_ / "first" / "config.yaml");
+  EXPECT_NE(config.find("plugin_paths: [" + fs::absolute(SAFERPATH_BUILD_PLUGIN_DIR).lexically_normal().string() + "]"),
+            std::string::npos)
+      << config;
+  // Copied elsewhere, the results folder's own config loads and gives the same trials.
+  fs::create_directories(dir_ / "elsewhere");
+  fs::copy_file(dir_ / "first" / "config.yaml", dir_ / "elsewhere" / "again.yaml");
+  PluginRegistry fresh{Logger(LogLevel::kOff)};
+  const ExperimentDocument again = load_experiment((dir_ / "elsewhere" / "again.yaml").string(), {}, fresh);
+  RunOptions o2 = o;
+  o2.out_dir = (dir_ / "second").string();
+  run_experiment(again, fresh, o2, ignored);
+  EXPECT_EQ(read(dir_ / "second" / "trials.jsonl"), read(dir_ / "first" / "trials.jsonl"));
+  // manifest.json: each plugin library with the SHA-256 of its bytes (64 hex digits).
+  const std::string manifest = read(dir_ / "first" / "manifest.json");
+  EXPECT_NE(manifest.find("\"path\": \"" + o.plugin_libraries[0] + "\""), std::string::npos) << manifest;
+  const std::size_t at = manifest.find("\"sha256\": \"");
+  ASSERT_NE(at, std::string::npos) << manifest;
+  const std::string digest = manifest.substr(at + 11, 64);
+  EXPECT_EQ(digest.find_first_not_of("0123456789abcdef"), std::string::npos) << digest;
+  EXPECT_EQ(manifest[at + 11 + 64], '"');
+  // A folder that does not exist is kept (absolute) and reported by the registry as missing.
+  std::ofstream(dir_ / "missing.yaml") << "extends: relative.yaml\nplugin_paths: [no_such_folder]\n";
+  PluginRegistry third{Logger(LogLevel::kOff)};
+  load_experiment((dir_ / "missing.yaml").string(), {}, third);
+  ASSERT_FALSE(third.missing_folders().empty());
+  EXPECT_EQ(third.missing_folders().front(), (dir_ / "no_such_folder").string());
+}
+
 TEST_F(Runner, AFolderAnotherRunHoldsIsRefused) {
   const ExperimentDocument doc = load({"trials=1"});
   fs::create_directories(dir_ / "busy");

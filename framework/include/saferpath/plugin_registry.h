@@ -82,9 +82,13 @@ class PluginRegistry {
   void load_library(const std::string& path);
 
   // Loads every "*.so" file directly inside each directory (sorted by name). Missing
-  // directories are skipped. Failures do not stop the scan: they are logged and kept in
-  // failures().
+  // directories are skipped with a warning (the installed folder silently). Failures do not stop
+  // the scan: they are logged and kept in failures().
   void load_directories(const std::vector<std::string>& directories);
+
+  // Every folder load_directories() was given, in order, and those of them that did not exist.
+  const std::vector<std::string>& searched_folders() const { return searched_; }
+  const std::vector<std::string>& missing_folders() const { return missing_; }
 
   // Load problems collected by load_directories().
   const std::vector<PluginLoadError>& failures() const { return failures_; }
@@ -96,8 +100,8 @@ class PluginRegistry {
   const PluginInfo* find(InterfaceKind kind, const std::string& name) const;
 
   // The plugin, or throws PluginError: "no refiner plugin named 'x'; available refiner
-  // plugins: a, b; did you mean 'y'?" — or, for a name two libraries provide, an error naming
-  // both.
+  // plugins: a, b; did you mean 'y'?; 'x' is a tracker plugin; searched: FOLDERS (missing: ...)"
+  // — or, for a name two libraries provide, an error naming both.
   const PluginInfo& get(InterfaceKind kind, const std::string& name) const;
 
   // Registered plugins of one interface (or all), sorted by interface then name.
@@ -128,6 +132,7 @@ class PluginRegistry {
   std::vector<LibraryInfo> libraries_;
   std::vector<std::string> loaded_real_paths_;
   std::vector<PluginLoadError> failures_;
+  std::vector<std::string> searched_, missing_;
 };
 
 }  // namespace saferpath
