@@ -26,6 +26,10 @@ class LateralShiftRefiner final : public Refiner {
     s.add_double("step", 0.05, "Spacing of the tried shifts").unit("m").greater_than(0);
     s.add_int("ramp_poses", 1, "Poses over which the shift ramps in from zero").at_least(1);
     s.add_int("interpolation", 3, "Extra checked points between consecutive poses").at_least(0).at_most(50);
+    // A rule across parameters: `saferpath validate` checks it without constructing the plugin.
+    s.add_check([](const Parameters& p) {
+      if (p.get_double("step") > p.get_double("max_shift")) p.fail("step", "must not exceed max_shift");
+    });
     return s;
   }
 
@@ -35,9 +39,7 @@ class LateralShiftRefiner final : public Refiner {
         step_(p.get_double("step")),
         ramp_(static_cast<int>(p.get_int("ramp_poses"))),
         interpolation_(static_cast<int>(p.get_int("interpolation"))),
-        half_width_(0.5 * context.robot->width) {
-    if (step_ > max_shift_) p.fail("step", "must not exceed max_shift");
-  }
+        half_width_(0.5 * context.robot->width) {}
 
   Refinement refine(const RefinementRequest& request) override {
     Refinement result;

@@ -147,6 +147,7 @@ Parameters ParameterValidator::validate(const ConfigNode& node, const ParameterS
   data->key_path = key_path;
   data->location = node.location();
   data->schema = schema;
+  const std::size_t errors_before = diagnostics.size();
 
   if (!node.is_map() && !node.is_null()) {
     diagnostics.add(node.location(), key_path, node.summary(), "wrong type: expected a mapping of keys");
@@ -325,6 +326,17 @@ Parameters ParameterValidator::validate(const ConfigNode& node, const ParameterS
         break;
     }
     data->values[spec.name()] = std::move(stored);
+  }
+  // The schema's rules across parameters, on a block whose values all validated.
+  if (diagnostics.size() == errors_before && !schema.checks().empty()) {
+    const Parameters validated(data);
+    for (const auto& check : schema.checks()) {
+      try {
+        check(validated);
+      } catch (const ConfigError& e) {
+        for (const ConfigDiagnostic& d : e.diagnostics()) diagnostics.add(d);
+      }
+    }
   }
   return Parameters(data);
 }

@@ -212,6 +212,11 @@ ParameterSpec& ParameterSchema::add(ParameterSpec spec) {
 ParameterSpec& ParameterSchema::add_bool(const std::string& name, bool v, std::string d) {
   return add(ParameterSpec(name, ParamType::kBool, std::move(d))).default_value(v);
 }
+void ParameterSchema::add_check(std::function<void(const Parameters&)> check) {
+  if (!check) throw std::logic_error("ParameterSchema::add_check: empty check");
+  checks_.push_back(std::move(check));
+}
+
 ParameterSpec& ParameterSchema::add_int(const std::string& name, std::int64_t v, std::string d) {
   return add(ParameterSpec(name, ParamType::kInt, std::move(d))).default_value(v);
 }

@@ -94,6 +94,29 @@ TEST(Cli, PluginSearchSaysWhereItLookedAndReadsAConfigsPluginPaths) {
   EXPECT_EQ(run("plugins describe fixture_echo --config " + config).code, 0);
 }
 
+TEST(Cli, APluginsCrossFieldRuleIsSeenByValidateAndRefusedBeforeTheFirstTrial) {
+  namespace fs = std::filesystem;
+  const std::string smoke = source("configs/experiments/smoke_corridor.yaml");
+  const Result v = run("validate " + smoke + " --set 'methods.saferpath.pipeline.refiner.scale_bounds=[3, 0.2, -3, 3]'");
+  EXPECT_EQ(v.code, 2) << v.output;
+  EXPECT_NE(v.output.find("methods.saferpath.pipeline.refiner.scale_bounds = '[3.0, 0.2, -3.0, 3.0]': each minimum "
+                          "must be below its maximum"),
+            std::string::npos)
+      << v.output;
+  // The same rule for every refiner of the objective (nlopt had no W = I check).
+  const Result n = run("validate " + smoke + " --set 'methods.saferpath.pipeline.refiner={plugin: nlopt, scale_bounds: "
+                       "[1.5, 3, -3, 3]}'");
+  EXPECT_EQ(n.code, 2) << n.output;
+  EXPECT_NE(n.output.find("must contain W = I"), std::string::npos) << n.output;
+  const fs::path out = fs::temp_directory_path() / "saferpath_cli_cross_field";
+  fs::remove_all(out);
+  const Result r = run("run " + smoke + " --out " + out.string() +
+                       " --set methods.saferpath.pipeline.refiner.min_variance=10");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("min_variance = '10.0': must be below max_variance"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));  // nothing half-written
+}
+
 TEST(Cli, ValidateRefusesBadConfigWithFileLineColumn) {
   const std::string bad = write_temp("bad.yaml",
                                      "robot: {extends: " + source("configs/robots/turtlebot3.yaml") +

@@ -42,6 +42,11 @@ PluginRegistry make_test_registry() {
   nested.add_int("count", 3, "A count").at_least(0);
   s.add_section("inner", nested, "A nested section");
   s.add_plugin("depth", InterfaceKind::kDepth, "fake_depth", "A depth sub-plugin");
+  s.add_double("low", 0.0, "Below high");
+  s.add_double("high", 1.0, "Above low");
+  s.add_check([](const Parameters& p) {
+    if (!(p.get_double("low") < p.get_double("high"))) p.fail("low", "must be below high (" + p.value_text("high") + ")");
+  });
   registry.add({InterfaceKind::kRefiner, "probe", "test refiner", "", s,
                 [](const Parameters&, const PluginContext&) { return std::make_unique<NullStage>(); }});
   return registry;

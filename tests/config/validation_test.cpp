@@ -100,6 +100,17 @@ TEST(Validation, OutOfRange) {
              "must be in [-1000000, 1000000]");
 }
 
+TEST(Validation, ASchemasCrossFieldChecksRunWithoutConstructingThePlugin) {
+  // The probe's factory never runs in validation: the rule is the schema's.
+  expect_one(problems("refiner: {plugin: probe, needed: 1, low: 2, high: 1}\n"), 1, 42, "refiner.low", "2.0",
+             "must be below high (1.0)");
+  EXPECT_TRUE(problems("refiner: {plugin: probe, needed: 1, low: 0.5}\n").empty());
+  // A block with other problems is not checked across fields (its values are not all there).
+  const auto both = problems("refiner: {plugin: probe, needed: 1, low: 2, high: 1, gain: 0}\n");
+  ASSERT_EQ(both.size(), 1u);
+  EXPECT_EQ(both[0].key_path, "refiner.gain");
+}
+
 TEST(Validation, EnumChoices) {
   expect_one(problems("refiner: {plugin: probe, needed: 1, mode: exakt}\n"), 1, 43, "refiner.mode", "exakt",
              "must be one of: fast, exact (did you mean 'exact'?)");

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -142,13 +143,22 @@ class ParameterSchema {
   ParameterSpec& add_plugin(const std::string& name, InterfaceKind kind, std::string default_plugin,
                             std::string description);
 
+  // A rule across parameters (e.g. "scale_min < scale_max") that `saferpath validate` checks
+  // without constructing the plugin: `check` gets the block's validated values and reports a
+  // broken rule with Parameters::fail (any other exception is a bug in the check). Checks run in
+  // the order added, only on a block whose every value validated, and each may report one
+  // problem. Constructors need not repeat them.
+  void add_check(std::function<void(const Parameters&)> check);
+
   const std::vector<ParameterSpec>& specs() const { return specs_; }
+  const std::vector<std::function<void(const Parameters&)>>& checks() const { return checks_; }
   const ParameterSpec* find(const std::string& name) const;
   bool empty() const { return specs_.empty(); }
 
  private:
   ParameterSpec& add(ParameterSpec spec);
   std::vector<ParameterSpec> specs_;
+  std::vector<std::function<void(const Parameters&)>> checks_;
 };
 
 // The validated, typed values of one schema (defaults filled in). Immutable, cheap to copy.

@@ -27,12 +27,14 @@ class DepthAnythingV2 final : public DepthEstimator {
               "input_size x input_size keeping its aspect ratio (docs/models.md, measured speed per size)")
         .unit("px").range(14, 4096);
     models::add_backend_parameters(s);
+    s.add_check([](const Parameters& p) {
+      if (p.get_int("input_size") % 14 != 0) p.fail("input_size", "must be a multiple of 14 (the ViT patch size)");
+    });
     return s;
   }
 
   DepthAnythingV2(const Parameters& p, const PluginContext& context)
       : input_size_(static_cast<int>(p.get_int("input_size"))), logger_(context.logger) {
-    if (input_size_ % 14 != 0) p.fail("input_size", "must be a multiple of 14 (the ViT patch size)");
     network_ = std::make_unique<depth::DepthAnythingNetwork>(p.get_path("model"), models::backend_options(p));
     const cv::Size camera(context.robot->camera.width(), context.robot->camera.height());
     const cv::Size needed = depth::network_input_size(camera, input_size_);

@@ -34,6 +34,10 @@ class SimDepth final : public DepthEstimator {
                  "Standard deviation of additive Gaussian noise after normalisation (result clipped to [0, 1]); "
                  "seeded from the plugin's seed")
         .range(0.0, 1.0);
+    s.add_check([](const Parameters& p) {
+      if (!(p.get_double("near_clip") < p.get_double("far_clip")))
+        p.fail("near_clip", "must be less than far_clip (" + p.value_text("far_clip") + ")");
+    });
     return s;
   }
 
@@ -43,9 +47,7 @@ class SimDepth final : public DepthEstimator {
         fixed_range_(p.get_enum("normalisation") == "clip_range"),
         blur_sigma_(p.get_double("blur_sigma")),
         noise_stddev_(p.get_double("noise_stddev")),
-        rng_(context.seed == 0 ? 0x9e3779b97f4a7c15ULL : context.seed) {
-    if (!(near_ < far_)) p.fail("near_clip", "must be less than far_clip (" + p.value_text("far_clip") + ")");
-  }
+        rng_(context.seed == 0 ? 0x9e3779b97f4a7c15ULL : context.seed) {}
 
   cv::Mat estimate(const Observation& observation) override {
     const cv::Mat& depth = observation.depth;

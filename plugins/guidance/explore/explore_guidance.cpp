@@ -25,6 +25,10 @@ class ExploreGuidance final : public GuidanceSource {
     s.add_double("curvature_std", 0.5, "Stationary std of the latent curvature process (before the bound)").unit("1/m").at_least(0);
     s.add_double("correlation_time", 2.0, "Correlation time of the curvature").unit("s").greater_than(0);
     s.add_double("frame_period", 0.1, "Time step of the curvature process when observation times do not advance").unit("s").greater_than(0);
+    s.add_check([](const Parameters& p) {
+      if (p.get_double("spacing") * p.get_double("max_curvature") >= 2.0)
+        p.fail("max_curvature", "spacing * max_curvature < 2 (a chord cannot exceed the diameter)");
+    });
     return s;
   }
 
@@ -35,7 +39,6 @@ class ExploreGuidance final : public GuidanceSource {
         max_curvature_(p.get_double("max_curvature")),
         frame_period_(p.get_double("frame_period")),
         latent_(p.get_double("curvature_std"), p.get_double("correlation_time")) {
-    if (spacing_ * max_curvature_ >= 2.0) p.fail("max_curvature", "spacing * max_curvature < 2 (a chord cannot exceed the diameter)");
     const double speed = p.get_double("nominal_speed") > 0.0 ? p.get_double("nominal_speed") : ctx.robot->max_linear_velocity;
     dt_ = spacing_ / speed;
     reset();

@@ -43,6 +43,11 @@ class NomadGuidance final : public GuidanceSource {
     s.add_enum("sample_choice", "first", {"first", "safest"},
                "first: refine sample 0 (official); safest: the pipeline refines the sample whose safety tube scores "
                "lowest on the frame's score field");
+    s.add_check([](const Parameters& p) {
+      for (std::size_t i = 0; i < 2; ++i)
+        if (!(p.get_doubles("action_min")[i] < p.get_doubles("action_max")[i]))
+          p.fail("action_max", "must be greater than action_min, element by element");
+    });
     return s;
   }
 
@@ -60,8 +65,6 @@ class NomadGuidance final : public GuidanceSource {
     for (int i = 0; i < 2; ++i) {
       stats_.min[static_cast<std::size_t>(i)] = p.get_doubles("action_min")[static_cast<std::size_t>(i)];
       stats_.max[static_cast<std::size_t>(i)] = p.get_doubles("action_max")[static_cast<std::size_t>(i)];
-      if (!(stats_.min[static_cast<std::size_t>(i)] < stats_.max[static_cast<std::size_t>(i)]))
-        p.fail("action_max", "must be greater than action_min, element by element");
     }
     if (explore_ && p.has("topomap")) logger_.warn("mode explore: the topomap ", p.get_path("topomap"), " is not used");
     const std::string folder = explore_ ? "" : models::topomap_folder(p, context.mission);

@@ -68,13 +68,14 @@ class OctomapMapper final : public TraversabilityMapper {
     s.add_double("unobserved_value", 1.0, "Score for unobserved: value").range(-1.0, 1.0);
     s.add_path("write_maps", "",
                "Folder: each episode's map is written there as octomap_<n>.bt (octovis) when it ends; empty = none");
+    s.add_check([](const Parameters& p) { checked(memory_settings(p), p); });
     return s;
   }
 
   OctomapMapper(const Parameters& p, const PluginContext& context)
       : inner_(context.create<TraversabilityMapper>(p.get_plugin("mapper"), "mapper")),
         settings_(memory_settings(p)),
-        memory_(checked(settings_, p)),
+        memory_(settings_),
         depth_scanner_(context.robot->camera, static_cast<int>(p.get_int("pixel_stride")), settings_.band_min,
                        settings_.band_max, settings_.max_range,
                        settings_.planar ? std::optional<double>(memory_.planar_height()) : std::nullopt),

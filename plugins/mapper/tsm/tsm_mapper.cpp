@@ -77,6 +77,12 @@ class TsmMapper final : public TraversabilityMapper {
                "bottom_row also covers the floor under the robot behind the camera (to the back of its footprint): "
                "the robot stands on it, so a tube station beside the robot never reads 'behind the camera' (false = "
                "from the camera plane forward only)");
+    s.add_check([](const Parameters& p) {
+      if ((p.get_int("map_width") == 0) != (p.get_int("map_height") == 0))
+        p.fail("map_width", "map_width and map_height must both be 0 or both > 0");
+      if (p.get_int("blur_kernel") % 2 == 0) p.fail("blur_kernel", "must be odd");
+      if (p.get_int("sobel_kernel") % 2 == 0) p.fail("sobel_kernel", "must be 1, 3, 5 or 7");
+    });
     return s;
   }
 
@@ -89,9 +95,7 @@ class TsmMapper final : public TraversabilityMapper {
         refinement_(refinement_settings(p.get_section("refinement"))),
         signed_score_(score_settings(p)),
         policy_(view_policy(p, *context.robot)),
-        logger_(context.logger) {
-    if ((map_width_ == 0) != (map_height_ == 0)) p.fail("map_width", "map_width and map_height must both be 0 or both > 0");
-  }
+        logger_(context.logger) {}
 
   std::shared_ptr<const ScoreField> map(const Observation& observation) override {
     const cv::Mat disparity = depth_->estimate(observation);
@@ -118,10 +122,8 @@ class TsmMapper final : public TraversabilityMapper {
   static tsm::ClassifierSettings classifier_settings(const Parameters& p) {
     tsm::ClassifierSettings s;
     s.blur_kernel = static_cast<int>(p.get_int("blur_kernel"));
-    if (s.blur_kernel % 2 == 0) p.fail("blur_kernel", "must be odd");
     s.blur_sigma = p.get_double("blur_sigma");
     s.sobel_kernel = static_cast<int>(p.get_int("sobel_kernel"));
-    if (s.sobel_kernel % 2 == 0) p.fail("sobel_kernel", "must be 1, 3, 5 or 7");
     s.row_weight_offset = p.get_double("row_weight_offset");
     s.row_weight_slope = p.get_double("row_weight_slope");
     s.threshold_factor = p.get_double("threshold_factor");

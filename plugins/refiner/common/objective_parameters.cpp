@@ -41,6 +41,12 @@ void add_scaling_objective_parameters(ParameterSchema& s) {
                 "Box bounds [w_x min, w_x max, w_y min, w_y max]; w_x >= 0.2 keeps a 'feasible' answer from being a "
                 "trajectory shrunk to a standstill, which would never trigger the emergency indicator")
       .length(4, 4);
+  s.add_check([](const Parameters& p) {
+    const std::vector<double>& b = p.get_doubles("scale_bounds");
+    if (!(b[0] < b[1]) || !(b[2] < b[3])) p.fail("scale_bounds", "each minimum must be below its maximum");
+    if (!(b[0] <= 1.0 && 1.0 <= b[1] && b[2] <= 1.0 && 1.0 <= b[3]))
+      p.fail("scale_bounds", "must contain W = I (the guidance itself)");
+  });
   add_forward_reach_parameters(s);
   add_tube_parameters(s);
 }

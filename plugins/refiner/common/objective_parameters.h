@@ -8,7 +8,8 @@
 namespace saferpath::refiner {
 
 // Adds the objective's parameters (weights, threshold δ, tube sampling) to `schema`, with the
-// official SaferPath constants as defaults.
+// official SaferPath constants as defaults, and the check of `scale_bounds` (each minimum below
+// its maximum, W = I inside) that every refiner of the objective shares.
 void add_scaling_objective_parameters(ParameterSchema& schema);
 
 // Reads them back; the tube width defaults to the robot width plus 2 tube_margin (tube_width: 0).

@@ -40,6 +40,10 @@ class MpSvesRefiner final : public Refiner {
     s.add_bool("verify", true, "Accept a solution only if an independent dense tube check passes");
     s.add_int("verify_candidates", 8, "Best feasible candidates tried in order by the check").range(1, 1000);
     add_scaling_objective_parameters(s);
+    s.add_check([](const Parameters& p) {
+      if (p.get_double("min_variance") >= p.get_double("max_variance"))
+        p.fail("min_variance", "must be below max_variance");
+    });
     return s;
   }
 
@@ -50,12 +54,6 @@ class MpSvesRefiner final : public Refiner {
         warm_start_(p.get_bool("warm_start")),
         verify_(p.get_bool("verify")),
         logger_(context.logger) {
-    const std::vector<double>& b = p.get_doubles("scale_bounds");
-    if (!(b[0] < b[1]) || !(b[2] < b[3])) p.fail("scale_bounds", "each minimum must be below its maximum");
-    if (!(b[0] <= 1.0 && 1.0 <= b[1] && b[2] <= 1.0 && 1.0 <= b[3]))
-      p.fail("scale_bounds", "must contain W = I (the guidance itself)");
-    if (p.get_double("min_variance") >= p.get_double("max_variance"))
-      p.fail("min_variance", "must be below max_variance");
   }
 
   void reset() override {

@@ -79,10 +79,7 @@ class NloptRefiner final : public Refiner {
         bounds_(p.get_doubles("scale_bounds")),
         warm_start_(p.get_bool("warm_start")),
         verify_(p.get_bool("verify")),
-        seed_(context.seed) {
-    if (!(bounds_[0] < bounds_[1]) || !(bounds_[2] < bounds_[3]))
-      p.fail("scale_bounds", "each minimum must be below its maximum");
-  }
+        seed_(context.seed) {}  // scale_bounds: checked by the objective's schema
 
   void reset() override {
     previous_.reset();

@@ -85,10 +85,7 @@ class ScalingNlpRefiner final : public Refiner {
         keep_(static_cast<int>(p.get_int("verify_candidates"))),
         warm_start_(p.get_bool("warm_start")),
         smoothing_(p.get_double("field_smoothing")) {
-    const std::vector<double>& b = p.get_doubles("scale_bounds");
-    if (!(b[0] < b[1]) || !(b[2] < b[3])) p.fail("scale_bounds", "each minimum must be below its maximum");
-    if (!(b[0] <= 1.0 && 1.0 <= b[1] && b[2] <= 1.0 && 1.0 <= b[3]))
-      p.fail("scale_bounds", "must contain W = I (the guidance itself)");
+    const std::vector<double>& b = p.get_doubles("scale_bounds");  // checked by the objective's schema
     bounds_ = {b[0], b[1], b[2], b[3]};
     if (ipopt_) app_ = make_refiner_ipopt(max_iterations_, tolerance_, max_time_);
   }

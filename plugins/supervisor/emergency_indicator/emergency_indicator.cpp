@@ -36,6 +36,10 @@ class EmergencyIndicator final : public SafetySupervisor {
     s.add_double("region_half_width", 1.0, "Near field: extent to each side").unit("m").greater_than(0);
     s.add_double("region_resolution", 0.05, "Near field: grid spacing").unit("m").greater_than(0);
     s.add_double("free_below", 0.0, "A near-field point is free when its score is below this").range(-1, 1);
+    s.add_check([](const Parameters& p) {
+      if (!(p.get_double("region_x_min") < p.get_double("region_x_max")))
+        p.fail("region_x_max", "must be greater than region_x_min");
+    });
     return s;
   }
 
@@ -51,7 +55,6 @@ class EmergencyIndicator final : public SafetySupervisor {
     region_.half_width = p.get_double("region_half_width");
     region_.resolution = p.get_double("region_resolution");
     region_.free_below = p.get_double("free_below");
-    if (!(region_.x_min < region_.x_max)) p.fail("region_x_max", "must be greater than region_x_min");
   }
 
   void reset() override { rotating_ = false; }
