@@ -1,5 +1,8 @@
 #include "schema_tables.h"
 
+#include "saferpath/experiment/dataset_generation.h"
+#include "saferpath/experiment/experiment_spec.h"
+
 #include <algorithm>
 #include <sstream>
 #include <vector>
@@ -94,6 +97,15 @@ std::string configuration_reference(const PluginRegistry& registry) {
       << "## Pipeline file\n\n"
       << "The top level of a pipeline file (`saferpath validate`, `saferpath dry-run`).\n\n"
       << schema_markdown_table(pipeline_document_schema()) << "\n"
+      << "## Experiment file\n\n"
+      << "The top level of an experiment file (`saferpath run`; docs/experiments.md): the scene (its world: "
+         "obstacles, floor, sky, randomisers), the mission, the methods (each a pipeline with a latency model), "
+         "the topomap recorder and the outputs.\n\n"
+      << schema_markdown_table(experiment::experiment_schema()) << "\n"
+      << "## Dataset file\n\n"
+      << "The top level of a training-dataset file (`saferpath dataset generate`; docs/models.md, \"Training "
+         "data\").\n\n"
+      << schema_markdown_table(experiment::dataset_schema()) << "\n"
       << "## Plugins\n\n"
       << "The plugins shipped with SaferPath, by interface.\n";
   for (InterfaceKind kind : kAllInterfaceKinds) {
