@@ -201,7 +201,11 @@ const FrameReport& Pipeline::on_frame(const Observation& observation) {
   if (!run(PipelineStage::kRefiner, [&] { r.refinement = refiner_->refine({guide, *r.field, observation.state}); }))
     return finish();
   Trajectory& refined = r.refinement.trajectory;
-  refined.frame = Frame::kRobot;
+  if (refined.frame != Frame::kRobot) {  // refused, as a guidance in the wrong frame is
+    fail_frame("refiner", std::string("returned a trajectory in the ") + to_string(refined.frame) +
+                              " frame; a refinement is in the robot frame of the guidance it refines");
+    return finish();
+  }
   refined.capture_pose = capture;
   if (refined.empty() || !refined.is_finite() || std::isnan(r.refinement.cost)) {
     fail_frame("refiner", refined.empty() ? "empty trajectory" : "non-finite trajectory or cost");

@@ -48,6 +48,7 @@ class FaultyRefiner : public Refiner {
     r.feasible = true;
     if (mode_ == "nan") r.trajectory.poses.back().x = kNaN;
     if (mode_ == "nan_cost") r.cost = kNaN;
+    if (mode_ == "odom") r.trajectory.frame = Frame::kOdom;  // the wrong frame, once relabelled silently
     return r;
   }
   std::string mode_;
@@ -132,7 +133,7 @@ class RecordingGuidance : public GuidanceSource {
 template <class Base, class T>
 PluginInfo faulty(const std::string& name) {
   ParameterSchema s;
-  s.add_enum("mode", "ok", {"ok", "throw", "nan", "nan_cost", "goal", "none"}, "Fault to inject");
+  s.add_enum("mode", "ok", {"ok", "throw", "nan", "nan_cost", "odom", "goal", "none"}, "Fault to inject");
   return PluginInfo{Base::kKind,
                     name,
                     "fault injection",
@@ -259,7 +260,9 @@ INSTANTIATE_TEST_SUITE_P(
                       FaultCase{"pipeline.guidance={plugin: faulty, mode: nan}", "guidance: non-finite trajectory"},
                       FaultCase{"pipeline.refiner={plugin: faulty, mode: throw}", "refiner: threw: solver exploded"},
                       FaultCase{"pipeline.refiner={plugin: faulty, mode: nan}", "refiner: non-finite"},
-                      FaultCase{"pipeline.refiner={plugin: faulty, mode: nan_cost}", "refiner: non-finite"}),
+                      FaultCase{"pipeline.refiner={plugin: faulty, mode: nan_cost}", "refiner: non-finite"},
+                      FaultCase{"pipeline.refiner={plugin: faulty, mode: odom}",
+                                "refiner: returned a trajectory in the odom frame"}),
     [](const ::testing::TestParamInfo<FaultCase>& info) { return "case" + std::to_string(info.index); });
 
 TEST_F(PipelineTest, TrackerFailuresStopAndCommandsAreClamped) {

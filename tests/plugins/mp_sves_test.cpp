@@ -13,6 +13,7 @@
 #include "saferpath/plugin_registry.h"
 #include "saferpath/refiner.h"
 #include "saferpath/tube.h"
+#include "objective_parameters.h"
 #include "scaling_objective.h"
 #include "sves_optimizer.h"
 
@@ -125,7 +126,15 @@ TEST_F(MpSves, BlockedEverywhereIsInfeasibleAndLeavesTheGuidance) {
   EXPECT_EQ(out.status, "infeasible");
   ASSERT_EQ(out.trajectory.size(), guidance.size());
   for (std::size_t k = 0; k < guidance.size(); ++k) EXPECT_DOUBLE_EQ(out.trajectory.poses[k].y, guidance.poses[k].y);
-  EXPECT_TRUE(std::isfinite(out.cost));
+  // The fields agree: the guidance's W = I and the objective's cost of it, the best sample named.
+  ASSERT_EQ(out.parameters.size(), 2u);
+  EXPECT_EQ(out.parameters[0], 1.0);
+  EXPECT_EQ(out.parameters[1], 1.0);
+  const Parameters defaults = ParameterValidator(registry_).validate_or_throw(
+      ConfigNode::map({}), registry_->get(InterfaceKind::kRefiner, "mp_sves").schema);
+  refiner::ScalingObjective objective(guidance, blocked, refiner::scaling_objective_settings(defaults, robot_));
+  EXPECT_DOUBLE_EQ(out.cost, objective.evaluate(1.0, 1.0).cost);
+  EXPECT_NE(out.message.find("best sample w = ("), std::string::npos) << out.message;
 }
 
 TEST_F(MpSves, SameSeedSameResultDifferentSeedDifferentSamples) {

@@ -240,6 +240,21 @@ TEST_F(MpcTrackerTest, HorizonOneMatchesTheClosedFormSolution) {
   EXPECT_NEAR(out.predicted[1].x, 0.5 * 2.0 / 9.0, 1e-6);
 }
 
+TEST_F(MpcTrackerTest, ARobotFrameReferenceIsRefusedWithAStop) {
+  // tracker.h takes odom-frame references; a robot-frame one was once converted silently.
+  auto t = make("mpc");
+  Trajectory robot = line_reference();
+  robot.frame = Frame::kRobot;
+  RobotState s;
+  s.v = 0.2;
+  const TrackerOutput out = t->track(robot, s);
+  EXPECT_FALSE(out.ok);
+  EXPECT_NE(out.status.find("reference in the robot frame: a tracker takes odom-frame references"), std::string::npos)
+      << out.status;
+  EXPECT_LT(out.command.v, 0.2);  // decelerating towards a stop
+  EXPECT_TRUE(t->track(line_reference(), s).ok);
+}
+
 TEST_F(MpcTrackerTest, ClosedLoopTracksAStraightLine) {
   auto t = make("mpc");
   const Trajectory ref = line_reference();

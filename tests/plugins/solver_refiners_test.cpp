@@ -129,6 +129,14 @@ TEST_P(SolverRefiners, BlockedEverywhereIsReportedInfeasible) {
   EXPECT_EQ(out.status, "infeasible");
   ASSERT_EQ(out.trajectory.size(), guidance.size());
   for (std::size_t k = 0; k < guidance.size(); ++k) EXPECT_DOUBLE_EQ(out.trajectory.poses[k].y, guidance.poses[k].y);
+  // parameters and cost describe the trajectory returned (refinement.h): W = I for the scaling
+  // refiners; none for ipopt's controls.
+  if (GetParam().find("plugin: ipopt") != std::string::npos) {
+    EXPECT_TRUE(out.parameters.empty());
+    EXPECT_EQ(out.cost, 0.0);
+  } else {
+    EXPECT_EQ(out.parameters, (std::vector<double>{1.0, 1.0})) << out.brief_report();
+  }
 }
 
 TEST_P(SolverRefiners, AlreadySafeGuidanceIsKept) {

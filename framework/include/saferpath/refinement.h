@@ -10,6 +10,11 @@
 namespace saferpath {
 
 // What a refiner returns for one guidance trajectory.
+// When `feasible` is false, `trajectory` is the guidance itself and `parameters` and `cost`
+// describe it too: the scaling refiners (mp_sves, nlopt, scaling_nlp) give W = I = [1, 1] and
+// the objective's cost of it, and name the best sample their search saw in `message`; a refiner
+// whose decision variables cannot express the guidance (ipopt's controls) leaves `parameters`
+// empty and `cost` 0.
 struct Refinement {
   Trajectory trajectory;          // robot frame at capture (same frame as the guidance)
   bool feasible = false;          // every safety constraint holds along `trajectory`

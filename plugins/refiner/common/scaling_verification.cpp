@@ -1,5 +1,8 @@
 #include "scaling_verification.h"
 
+#include <cmath>
+#include <sstream>
+
 #include <utility>
 
 #include "saferpath/tube.h"
@@ -26,6 +29,20 @@ VerifiedScaling first_verified(const ScalingObjective& objective, const std::vec
     return out;
   }
   return out;
+}
+
+void answer_with_the_guidance(Refinement& out, ScalingObjective& objective, const Trajectory& guidance,
+                              const ScalingChoice* best_seen) {
+  out.trajectory = guidance;
+  out.feasible = false;
+  out.parameters = {1.0, 1.0};
+  const double cost = objective.evaluate(1.0, 1.0).cost;
+  out.cost = std::isfinite(cost) ? cost : 0.0;
+  if (best_seen != nullptr) {
+    std::ostringstream m;
+    m << "best sample w = (" << best_seen->w_x << ", " << best_seen->w_y << "), cost " << best_seen->cost;
+    out.message += (out.message.empty() ? "" : "; ") + m.str();
+  }
 }
 
 }  // namespace saferpath::refiner

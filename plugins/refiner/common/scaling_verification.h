@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "saferpath/refinement.h"
 #include "saferpath/score_field.h"
 #include "saferpath/trajectory.h"
 #include "scaling_objective.h"
@@ -33,5 +34,12 @@ struct VerifiedScaling {
 // pose; with verify = false the first candidate is taken unchecked.
 VerifiedScaling first_verified(const ScalingObjective& objective, const std::vector<ScalingChoice>& candidates,
                                const ScoreField& field, bool verify = true);
+
+// The answer of a search that found no safe scaling (refinement.h): the guidance itself, W = I
+// as its parameters and the objective's cost of W = I (one evaluation of `objective`), so the
+// three fields describe one trajectory. `best_seen`, the search's best sample, is named in
+// `message` (appended). Sets trajectory, parameters, cost and feasible = false.
+void answer_with_the_guidance(Refinement& out, ScalingObjective& objective, const Trajectory& guidance,
+                              const ScalingChoice* best_seen);
 
 }  // namespace saferpath::refiner

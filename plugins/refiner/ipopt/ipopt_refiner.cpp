@@ -105,7 +105,16 @@ class IpoptRefiner final : public Refiner {
       if (solve_from(request, settings, start, horizon, out)) break;
     }
     if (!std::isfinite(out.cost)) out.cost = 0.0;
-    if (!out.feasible) previous_.clear();
+    if (!out.feasible) {
+      // The answer is the guidance, which no control sequence here stands for (refinement.h):
+      // the last solve's objective goes into the message, not into `cost`.
+      std::ostringstream m;
+      m << "; last objective " << out.cost;
+      out.message += m.str();
+      out.cost = 0.0;
+      out.parameters.clear();
+      previous_.clear();
+    }
     return out;
   }
 

@@ -89,7 +89,6 @@ class MpSvesRefiner final : public Refiner {
       out.cost = verified.choice.cost;
       out.parameters = {verified.choice.w_x, verified.choice.w_y};
     }
-    out.evaluations = objective.lookups() + checked;
     if (out.feasible) {
       out.status = "feasible";
       if (warm_start_) previous_ = Eigen::Vector2d(out.parameters[0], out.parameters[1]);
@@ -98,8 +97,11 @@ class MpSvesRefiner final : public Refiner {
       out.message = r.feasible_candidates.empty()
                         ? "no sample satisfied the tube constraint"
                         : std::to_string(rejected) + " feasible sample(s) failed the independent tube check";
+      const ScalingChoice best{r.best.x(), r.best.y(), r.cost};
+      answer_with_the_guidance(out, objective, request.guidance, &best);
       previous_.reset();
     }
+    out.evaluations = objective.lookups() + checked;
     if (rejected > 0) logger_.debug(rejected, " candidate(s) failed the independent tube check");
     return out;
   }

@@ -137,9 +137,13 @@ class NloptRefiner final : public Refiner {
       out.cost = verified.choice.cost;
       out.parameters = {verified.choice.w_x, verified.choice.w_y};
     }
-    out.evaluations = objective.lookups() + checked;
     out.status = out.feasible ? "feasible" : "infeasible";
     out.message = algorithm_ + ": " + solver_status;
+    if (!out.feasible) {
+      const ScalingChoice best{x[0], x[1], std::isfinite(value) ? value : 0.0};
+      answer_with_the_guidance(out, objective, request.guidance, &best);
+    }
+    out.evaluations = objective.lookups() + checked;
     if (out.feasible && warm_start_) previous_ = std::array<double, 2>{out.parameters[0], out.parameters[1]};
     if (!out.feasible) previous_.reset();
     return out;

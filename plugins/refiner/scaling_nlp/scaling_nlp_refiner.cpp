@@ -123,11 +123,12 @@ class ScalingNlpRefiner final : public Refiner {
       out.cost = verified.choice.cost;
       out.parameters = {verified.choice.w_x, verified.choice.w_y};
     }
-    out.evaluations = objective.lookups() + checked;
     if (out.iterations == 0) out.iterations = problem.evaluations();
     out.message = std::string(ipopt_ ? "ipopt" : "slsqp") + " from " + std::to_string(starts_) +
                   " start(s): " + solver_messages;
     if (rejected > 0) out.message += "; " + std::to_string(rejected) + " candidate(s) failed the independent tube check";
+    if (!out.feasible) answer_with_the_guidance(out, objective, request.guidance, nullptr);
+    out.evaluations = objective.lookups() + checked;
     if (out.feasible && warm_start_)
       previous_ = std::array<double, 2>{out.parameters[0], out.parameters[1]};
     else

@@ -88,6 +88,9 @@ TrackerOutput MpcTracker::solve(const Trajectory& reference, const RobotState& s
   if (!state.is_finite()) return fail(state, "non-finite robot state");
   if (reference.empty()) return fail(state, "empty reference");
   if (!reference.is_finite()) return fail(state, "non-finite reference");
+  if (reference.frame != Frame::kOdom)
+    return fail(state, std::string("reference in the ") + to_string(reference.frame) +
+                           " frame: a tracker takes odom-frame references (tracker.h; Trajectory::to_odom())");
 
   // One frame: the robot frame at the current state, so x_0 = (0, 0, 0).
   to_robot_frame(reference, state.pose, local_);
