@@ -10,6 +10,11 @@ min_linear_velocity: 0.0
 max_angular_velocity: 1.82
 max_linear_acceleration: 1.0
 max_angular_acceleration: 3.0
+# Pixel convention (CameraModel, docs/architecture.md): whole numbers at pixel centres — pixel
+# (0, 0) covers [-0.5, 0.5] x [-0.5, 0.5] — and look-ups are bilinear between centres. The official
+# code instead floors the projected (u, v) to the pixel whose corner is at the integer (a
+# nearest-pixel look-up shifted by half a pixel); these intrinsics are used as the official data
+# config gives them, so a point projects to the same (u, v) in both.
 camera:
   fx: 51.3
   fy: 91.1

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <mutex>
 #include <optional>
+#include <sstream>
 
 #include "objective_parameters.h"
 #include "refiner_ipopt.h"
