@@ -207,6 +207,29 @@ std::vector<std::string> PluginRegistry::names(InterfaceKind kind) const {
   return out;
 }
 
+std::unique_ptr<Stage> PluginRegistry::create_named(InterfaceKind kind, const std::string& name,
+                                                    const std::string& parameters_yaml, const PluginContext& context,
+                                                    const std::string& source) const {
+  if (context.robot == nullptr) throw PluginError("creating plugin '" + name + "': the context has no robot");
+  ConfigNode node = parameters_yaml.empty() ? ConfigNode::map({source, 0, 0})
+                                            : ConfigLoader().load_string(parameters_yaml, source);
+  if (node.is_null()) node = ConfigNode::map({source, 0, 0});
+  if (!node.is_map())
+    throw ConfigError(ConfigDiagnostic{node.location(), name, node.summary(),
+                                       "the parameters must be a mapping of keys, e.g. {samples: 64}"});
+  if (node.find("plugin") != nullptr)
+    throw ConfigError(ConfigDiagnostic{node.find("plugin")->location(), "plugin", node.find("plugin")->text(),
+                                       "name the plugin in the call, not in its parameters"});
+  node.set("plugin", ConfigNode::scalar(name, node.location()), node.location());
+  DiagnosticList diagnostics;
+  const PluginBlock block = ParameterValidator(this).validate_plugin(node, kind, to_string(kind), diagnostics);
+  diagnostics.throw_if_any();
+  PluginContext filled = context;
+  if (filled.registry == nullptr) filled.registry = this;
+  if (filled.instance.empty()) filled.instance = to_string(kind);
+  return create(block, filled);
+}
+
 std::unique_ptr<Stage> PluginRegistry::create(const PluginBlock& block, const PluginContext& context) const {
   const PluginInfo& info = get(block.kind, block.plugin);
   std::unique_ptr<Stage> stage;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs SaferPath into a temporary prefix, builds examples/custom_refiner against it with
 # find_package(saferpath), and checks that the installed CLI finds the plugin through
-# SAFERPATH_PLUGIN_PATH and runs a pipeline that uses it.
+# SAFERPATH_PLUGIN_PATH and runs a pipeline that uses it; then builds and runs
+# examples/host_program, which creates plugins by name from its own code.
 # Usage: out_of_tree_plugin_test.sh BUILD_DIR SOURCE_DIR WORK_DIR
 set -euo pipefail
 build=$1 src=$2 work=$3
@@ -30,3 +31,16 @@ grep -q "refiner=lateral_shift" <<<"$run" || { echo "FAIL: pipeline did not use 
 grep -q "0 frame(s) with a failed stage" <<<"$run" || { echo "FAIL: a stage failed"; exit 1; }
 grep -q "refinement=feasible" <<<"$run" || { echo "FAIL: the example refiner found no safe shift"; exit 1; }
 echo "out-of-tree plugin: OK"
+
+# A host program that creates tsm, mp_sves and mpc by name (docs/embedding.md).
+cmake -S "$src/examples/host_program" -B "$work/host" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+cmake --build "$work/host" >/dev/null
+unset SAFERPATH_PLUGIN_PATH
+host=$("$work/host/host_program" "$src/configs/robots/turtlebot3.yaml")
+echo "$host"
+grep -q "^refinement: " <<<"$host" || { echo "FAIL: no refinement"; exit 1; }
+grep -q "^command: v = " <<<"$host" || { echo "FAIL: no command"; exit 1; }
+grep -q "refused as expected: host_program:1:11: error: refiner.samples = '1': out of range" <<<"$host" \
+  || { echo "FAIL: the bad parameter was not refused with its rule"; exit 1; }
+echo "host program: OK"

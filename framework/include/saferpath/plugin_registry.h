@@ -116,6 +116,27 @@ class PluginRegistry {
   // message when its factory throws (ConfigError from Parameters::fail passes through as is).
   std::unique_ptr<Stage> create(const PluginBlock& block, const PluginContext& context) const;
 
+  // One call from a plugin's name and parameters to a typed object, for programs that drive
+  // plugins themselves (docs/embedding.md): T is the interface (Refiner, TraversabilityMapper,
+  // Tracker, ...); `parameters_yaml` is the block's keys as YAML ("{samples: 64, iterations: 20}";
+  // "" = every default), validated against the plugin's schema and its checks exactly as in a
+  // config file (ConfigError naming `source`, the line, key and rule); then the plugin is
+  // constructed with `context` (robot required; registry and instance filled in when unset).
+  // Throws PluginError for an unknown name (listing what exists) or a failed construction.
+  template <class T>
+  std::unique_ptr<T> create(const std::string& name, const std::string& parameters_yaml, const PluginContext& context,
+                            const std::string& source = "<parameters>") const {
+    std::unique_ptr<Stage> stage = create_named(T::kKind, name, parameters_yaml, context, source);
+    T* typed = dynamic_cast<T*>(stage.get());
+    if (typed == nullptr) throw PluginError("plugin '" + name + "' did not create a " + to_string(T::kKind));
+    stage.release();
+    return std::unique_ptr<T>(typed);
+  }
+
+  // create<T>() without the type: the Stage of interface `kind`.
+  std::unique_ptr<Stage> create_named(InterfaceKind kind, const std::string& name, const std::string& parameters_yaml,
+                                      const PluginContext& context, const std::string& source = "<parameters>") const;
+
   // The plugin search path, in order: the entries of $SAFERPATH_PLUGIN_PATH (':'-separated),
   // `config_paths` (the config's plugin_paths:), then the folder installed beside the core
   // library (build tree: build/lib/saferpath/plugins; install: <prefix>/lib/saferpath/plugins).
