@@ -3,6 +3,7 @@
 # (build/lib/saferpath/plugins).
 set(SAFERPATH_PLUGIN_FOLDERS
   depth/sim_depth
+  depth/given_depth
   depth/depth_anything_v2
   guidance/fixed
   guidance/route

@@ -77,7 +77,7 @@ saferpath_add_test(score_memory_tests LABELS core SOURCES plugins/score_memory_t
                    ${PROJECT_SOURCE_DIR}/plugins/mapper/score_memory/memory_score_field.cpp)
 target_include_directories(score_memory_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/mapper/score_memory)
 add_dependencies(score_memory_tests saferpath_mapper_score_memory saferpath_mapper_none)
-add_dependencies(tsm_tests saferpath_mapper_tsm saferpath_depth_sim_depth)
+add_dependencies(tsm_tests saferpath_mapper_tsm saferpath_depth_sim_depth saferpath_depth_given_depth)
 
 # Supervisors: the emergency indicator.
 saferpath_add_test(emergency_indicator_tests LABELS core SOURCES plugins/emergency_indicator_test.cpp)

@@ -95,5 +95,34 @@ TEST_F(SimDepth, ConstantDepthGivesZerosAndMissingDepthThrows) {
   EXPECT_THROW(make("{plugin: sim_depth, near_clip: 5, far_clip: 1}"), std::exception);
 }
 
+
+// given_depth: the caller's own relative inverse depth, normalised, at the RGB size if any.
+TEST_F(SimDepth, GivenDepthPassesTheCallersRelativeDepthOnNormalised) {
+  Observation o;
+  o.relative_depth = (cv::Mat_<double>(2, 3) << 2.0, 4.0, 6.0, 10.0, 2.0, 2.0);
+  auto given = make("given_depth");
+  cv::Mat out = given->estimate(o);  // no RGB image: its own size
+  ASSERT_EQ(out.type(), CV_32FC1);
+  ASSERT_EQ(out.size(), cv::Size(3, 2));
+  EXPECT_FLOAT_EQ(out.at<float>(0, 0), 0.0f);   // (2 - 2) / 8
+  EXPECT_FLOAT_EQ(out.at<float>(0, 1), 0.25f);  // (4 - 2) / 8
+  EXPECT_FLOAT_EQ(out.at<float>(1, 0), 1.0f);
+  o.rgb = cv::Mat(4, 6, CV_8UC3, cv::Scalar(0, 0, 0));  // with RGB: its size
+  EXPECT_EQ(given->estimate(o).size(), cv::Size(6, 4));
+  // none: already in [0, 1], or an error naming the range found.
+  Observation unit;
+  unit.relative_depth = (cv::Mat_<float>(1, 2) << 0.25f, 0.75f);
+  EXPECT_FLOAT_EQ(make("{plugin: given_depth, normalisation: none}")->estimate(unit).at<float>(0, 1), 0.75f);
+  unit.relative_depth.at<float>(0, 1) = 3.0f;
+  EXPECT_THROW(make("{plugin: given_depth, normalisation: none}")->estimate(unit), std::runtime_error);
+  // Missing, multi-channel or non-finite input is refused (the pipeline then stops for the frame).
+  EXPECT_THROW(given->estimate(Observation{}), std::runtime_error);
+  Observation bad;
+  bad.relative_depth = cv::Mat(2, 2, CV_32FC1, cv::Scalar(std::nanf("")));
+  EXPECT_THROW(given->estimate(bad), std::runtime_error);
+  bad.relative_depth = cv::Mat(2, 2, CV_32FC3, cv::Scalar(1, 1, 1));
+  EXPECT_THROW(given->estimate(bad), std::runtime_error);
+}
+
 }  // namespace
 }  // namespace saferpath

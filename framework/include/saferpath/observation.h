@@ -19,6 +19,9 @@ struct Observation {
   std::vector<cv::Mat> history;  // earlier RGB frames, oldest first, newest last (may be empty)
   cv::Mat depth;               // optional metric depth along the optical axis, CV_32FC1, metres;
                                // empty when the robot has no depth sensor
+  cv::Mat relative_depth;      // optional relative inverse depth the caller already has (a stereo
+                               // disparity, another network's output): one channel, float or
+                               // double, larger = nearer, any scale; read by `given_depth`
   RobotState state;            // robot state at capture (odom pose = capture pose)
 };
 

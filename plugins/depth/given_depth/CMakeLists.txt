@@ -1,0 +1,1 @@
+saferpath_add_plugin(saferpath_depth_given_depth SOURCES given_depth.cpp LINK opencv_imgproc)
