@@ -18,6 +18,7 @@ add_library(saferpath_core SHARED
   src/pipeline_document.cpp
   src/plugin_registry.cpp
   src/elf_check.cpp
+  src/shipped_configs.cpp
   src/random.cpp
   src/robot_description.cpp
   src/score_field.cpp
@@ -33,6 +34,12 @@ set_target_properties(saferpath_core PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${SAFERPATH_ABI_MAJOR}
   EXPORT_NAME core)
+# Where `extends: "@saferpath/..."` points: the configs installed beside the core library
+# (<prefix>/<datadir>/saferpath/configs, reached from <prefix>/<libdir>), else, in a build tree,
+# the source tree's configs/.
+file(RELATIVE_PATH SAFERPATH_LIB_TO_CONFIGS ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_DATADIR}/saferpath/configs)
+target_compile_definitions(saferpath_core PRIVATE SAFERPATH_LIB_TO_CONFIGS="${SAFERPATH_LIB_TO_CONFIGS}"
+                           SAFERPATH_SOURCE_CONFIGS="${PROJECT_SOURCE_DIR}/configs")
 target_include_directories(saferpath_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>

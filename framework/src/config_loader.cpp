@@ -137,8 +137,12 @@ class Resolver {
     for (const ConfigNode* target : targets) {
       if (!target->is_scalar() || target->text().empty())
         throw error_at(target->location(), kExtendsKey, target->summary(), "must be a file path");
+      static const std::string kShipped = "@saferpath/";
       fs::path p(target->text());
-      if (p.is_relative()) p = fs::path(dir) / p;
+      if (target->text().compare(0, kShipped.size(), kShipped) == 0)
+        p = fs::path(shipped_configs_dir()) / target->text().substr(kShipped.size());
+      else if (p.is_relative())
+        p = fs::path(dir) / p;
       ConfigNode loaded = load(p.lexically_normal().string(), &target->location());
       if (!loaded.is_map())
         throw error_at(target->location(), kExtendsKey, target->text(),

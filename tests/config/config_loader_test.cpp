@@ -181,6 +181,16 @@ TEST(ConfigLoader, AnOverrideValueMayExtendFilesRelativeToTheWorkingDirectory) {
   EXPECT_NE(missing.find("nowhere.yaml': file not found"), std::string::npos) << missing;
 }
 
+TEST(ConfigLoader, AtSaferpathNamesTheShippedConfigsFromAnywhere) {
+  TempDir dir;
+  const std::string top = dir.write("elsewhere/top.yaml", "robot: {extends: \"@saferpath/robots/go2.yaml\"}\n");
+  const ConfigNode n = ConfigLoader().load_file(top);
+  EXPECT_EQ(at(n, "robot.name").text(), "go2");
+  EXPECT_EQ(at(n, "robot.name").location().file,
+            (std::filesystem::path(shipped_configs_dir()) / "robots/go2.yaml").lexically_normal().string());
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(shipped_configs_dir()) / "robots" / "turtlebot3.yaml"));
+}
+
 TEST(ConfigLoader, ANullOverrideRemovesTheKey) {
   ConfigNode n = ConfigLoader().load_string("methods:\n  baseline: {label: B}\n  saferpath: {label: S}\nseed: 3\nname: x\n",
                                             "t.yaml");

@@ -32,6 +32,21 @@ grep -q "0 frame(s) with a failed stage" <<<"$run" || { echo "FAIL: a stage fail
 grep -q "refinement=feasible" <<<"$run" || { echo "FAIL: the example refiner found no safe shift"; exit 1; }
 echo "out-of-tree plugin: OK"
 
+# A config outside every SaferPath folder names the installed configs portably.
+cat >"$work/outside.yaml" <<'YAML'
+robot: {extends: "@saferpath/robots/turtlebot3.yaml"}
+pipeline:
+  guidance: {plugin: fixed, waypoints: [[0.5, 0.0], [1.0, 0.0]]}
+  mapper: none
+  refiner: passthrough
+  supervisor: passthrough
+  tracker: pd
+YAML
+"$prefix/bin/saferpath" validate "$work/outside.yaml" | grep -q "valid; robot turtlebot3" \
+  || { echo "FAIL: @saferpath/ did not reach the installed configs"; exit 1; }
+test -f "$prefix/share/saferpath/configs/robots/turtlebot3.yaml" || { echo "FAIL: configs not installed"; exit 1; }
+echo "installed configs by @saferpath/: OK"
+
 # A host program that creates tsm, mp_sves and mpc by name (docs/embedding.md).
 cmake -S "$src/examples/host_program" -B "$work/host" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$prefix" >/dev/null

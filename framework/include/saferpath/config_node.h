@@ -73,6 +73,11 @@ struct ConfigNode::Entry {
 // larger ones are refused before parsing.
 inline constexpr std::uintmax_t kMaxConfigFileBytes = 1u << 20;
 
+// The folder of the configuration files shipped with this core library: the installed
+// <prefix>/share/saferpath/configs beside it, or, for a build tree, the source tree's configs/.
+// `extends: "@saferpath/robots/turtlebot3.yaml"` names a file in it from anywhere.
+std::string shipped_configs_dir();
+
 // Loads configuration files: YAML parsing, `extends:`, and `--set` overrides.
 //
 // `extends:` may appear in any mapping, as one path or a list of paths, relative to the file
