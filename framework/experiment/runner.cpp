@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <sstream>
@@ -162,9 +163,11 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
   const auto run_task = [&](std::size_t i) {
     const Task& task = tasks[i];
     FrameObserver observer;
-    if (options.figures && task.trial >= spec.frames.first_trial && task.trial < spec.frames.first_trial + spec.frames.trials)
-      observer = FrameFigureWriter(spec, (out / "frames" / spec.methods[task.method].name /
-                                          ("trial_" + std::to_string(task.trial))).string());
+    std::optional<FrameFigureWriter> figures;
+    if (options.figures && task.trial >= spec.frames.first_trial && task.trial < spec.frames.first_trial + spec.frames.trials) {
+      figures.emplace(spec, (out / "frames" / spec.methods[task.method].name / ("trial_" + std::to_string(task.trial))).string());
+      observer = figures->observer();
+    }
     const std::size_t t = static_cast<std::size_t>(task.trial);
     std::shared_ptr<const TrialWorld> world;
     std::call_once(world_once[t], [&] {
@@ -178,6 +181,7 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
       world = worlds[t];
     }
     TrialResult r = run_trial(spec, task.method, task.trial, registry, logger, observer, world);
+    if (figures) figures->finish();  // the trial's last frames: how it ended
     world.reset();
     std::lock_guard<std::mutex> lock(mutex);
     if (--pending[t] == 0) worlds[t].reset();

@@ -266,6 +266,7 @@ TEST_F(Runner, AnInterruptedRunKeepsWhatFinishedAndItsResumeEqualsOneRun) {
     o.jobs = 2;
     o.workers = workers;
     o.quiet = true;
+    o.figures = false;  // trial 0's frame figures would make it the slowest (the file fills in trial order)
     // Stop once the first pair is on disk (threads: checked between pairs; processes: every 100 ms).
     const fs::path trials = dir_ / name / "trials.jsonl";
     o.stop_requested = [&] { return fs::exists(trials) && fs::file_size(trials) > 0; };
@@ -296,8 +297,11 @@ TEST_F(Runner, CameraFrameFiguresAndVideoForTheChosenTrialsOnly) {
     ASSERT_TRUE(fs::is_directory(folder / "trial_1")) << method;
     int pngs = 0;
     for (const auto& e : fs::directory_iterator(folder / "trial_1")) pngs += e.path().extension() == ".png";
-    EXPECT_EQ(pngs, 3) << method;  // 7 frames in 3 s at 2 Hz: 0, 2, 4 (at most 3)
+    // Frames 0 ... 5 in 3 s at 2 Hz: every 2nd, at most 3 (0, 2, 4), and the trial's last ones (5).
+    EXPECT_EQ(pngs, 4) << method;
     EXPECT_TRUE(fs::exists(folder / "trial_1" / "frame_00004.png"));
+    EXPECT_TRUE(fs::exists(folder / "trial_1" / "frame_00005.png"));  // how the trial ended
+    EXPECT_FALSE(fs::exists(folder / "trial_1" / "frame_00003.png"));
     EXPECT_GT(fs::file_size(folder / "trial_1.avi"), 1000u) << method;
   }
   // Figures do not change the results.
