@@ -2,9 +2,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <iomanip>
-#include <sstream>
-
 #include <stdexcept>
 
 namespace saferpath::experiment {
@@ -120,25 +117,6 @@ TrialTimings trial_timings_from_json(const std::string& line) {
   } catch (const std::exception& e) {
     throw std::runtime_error(std::string("bad timing record: ") + e.what());
   }
-}
-
-std::string trials_csv(const std::vector<TrialRecord>& records) {
-  std::ostringstream out;
-  out << std::setprecision(10)
-      << "trial,method,outcome,success,time_s,path_length_m,collisions,min_clearance_m,final_x_m,final_y_m,"
-         "final_yaw_rad,emergency_activations,failed_frames,solvable,seed\n";
-  const auto quoted = [](const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-  };
-  for (const TrialRecord& r : records)
-    out << r.trial << ',' << quoted(r.method) << ',' << r.outcome << ',' << (r.success ? 1 : 0) << ',' << r.time << ','
-        << r.path_length << ',' << r.collisions << ',' << r.min_clearance << ',' << r.final_pose.x << ','
-        << r.final_pose.y << ',' << r.final_pose.theta << ',' << r.emergency_activations << ',' << r.failed_frames
-        << ',' << (r.solvable ? 1 : 0) << ',' << r.seed << '\n';
-  return out.str();
 }
 
 std::vector<TrialRecord> read_trial_records(const std::string& path) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
 #include <numeric>
 #include <map>
 #include <sstream>
@@ -44,6 +45,19 @@ std::string csv_field(const std::string& text) {
 }
 
 }  // namespace
+
+std::string trials_csv(const std::vector<TrialRecord>& records) {
+  std::ostringstream out;
+  out << std::setprecision(10)
+      << "trial,method,outcome,success,time_s,path_length_m,collisions,min_clearance_m,final_x_m,final_y_m,"
+         "final_yaw_rad,emergency_activations,failed_frames,solvable,seed\n";
+  for (const TrialRecord& r : records)
+    out << r.trial << ',' << csv_field(r.method) << ',' << r.outcome << ',' << (r.success ? 1 : 0) << ',' << r.time
+        << ',' << r.path_length << ',' << r.collisions << ',' << r.min_clearance << ',' << r.final_pose.x << ','
+        << r.final_pose.y << ',' << r.final_pose.theta << ',' << r.emergency_activations << ',' << r.failed_frames
+        << ',' << (r.solvable ? 1 : 0) << ',' << r.seed << '\n';
+  return out.str();
+}
 
 Interval wilson_interval(int successes, int n, double z) {
   if (n <= 0) return {0.0, 1.0};

@@ -8,16 +8,24 @@
 namespace saferpath {
 namespace fs = std::filesystem;
 
+namespace {
+
+// A plugin_paths entry as an absolute folder: relative to the file it is written in (to the
+// working directory for a --set value, which has no line).
+std::string absolute_plugin_folder(const ConfigNode& item) {
+  fs::path p(item.text());
+  if (p.is_relative() && item.location().line > 0) p = fs::path(item.location().file).parent_path() / p;
+  return fs::absolute(p).lexically_normal().string();
+}
+
+}  // namespace
+
 std::vector<std::string> plugin_paths_of(const ConfigNode& tree) {
   std::vector<std::string> out;
   const ConfigNode* paths = tree.find("plugin_paths");
   if (paths == nullptr || !paths->is_sequence()) return out;
-  for (const ConfigNode& item : paths->items()) {
-    if (!item.is_scalar() || item.text().empty()) continue;
-    fs::path p(item.text());
-    if (p.is_relative() && item.location().line > 0) p = fs::path(item.location().file).parent_path() / p;
-    out.push_back(fs::absolute(p).lexically_normal().string());
-  }
+  for (const ConfigNode& item : paths->items())
+    if (item.is_scalar() && !item.text().empty()) out.push_back(absolute_plugin_folder(item));
   return out;
 }
 
@@ -29,12 +37,8 @@ namespace {
 void resolve_plugin_paths(ConfigNode& tree) {
   ConfigNode* paths = tree.find("plugin_paths");
   if (paths == nullptr || !paths->is_sequence()) return;  // validation reports the wrong type
-  for (ConfigNode& item : paths->items()) {
-    if (!item.is_scalar() || item.text().empty()) continue;
-    fs::path p(item.text());
-    if (p.is_relative() && item.location().line > 0) p = fs::path(item.location().file).parent_path() / p;
-    item = ConfigNode::scalar(fs::absolute(p).lexically_normal().string(), item.location());
-  }
+  for (ConfigNode& item : paths->items())
+    if (item.is_scalar() && !item.text().empty()) item = ConfigNode::scalar(absolute_plugin_folder(item), item.location());
 }
 
 }  // namespace

@@ -22,12 +22,6 @@ TrialTimings trial_timings_from_json(const std::string& line);
 std::vector<TrialRecord> read_trial_records(const std::string& path);
 std::vector<TrialTimings> read_trial_timings(const std::string& path);
 
-// The records as a flat table, one row per (trial, method) in the given order: trial, method,
-// outcome, success, time_s, path_length_m, collisions, min_clearance_m, final_x_m, final_y_m,
-// final_yaw_rad, emergency_activations, failed_frames, solvable, seed (trials.csv). Method names
-// are quoted when they hold a comma or a quote.
-std::string trials_csv(const std::vector<TrialRecord>& records);
-
 // Appends lines to a file and flushes after each, so a killed run loses at most the trial
 // in progress. Not thread-safe: the runner serialises writes.
 class JsonlAppender {

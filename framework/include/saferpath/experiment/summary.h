@@ -47,6 +47,12 @@ std::vector<MethodSummary> summarize(const ExperimentSpec& spec, const std::vect
 
 std::string summary_csv(const std::vector<MethodSummary>& summaries);
 
+// The records as a flat table, one row per (trial, method) in the given order: trial, method,
+// outcome, success, time_s, path_length_m, collisions, min_clearance_m, final_x_m, final_y_m,
+// final_yaw_rad, emergency_activations, failed_frames, solvable, seed (trials.csv). Method names
+// are quoted when they hold a comma or a quote.
+std::string trials_csv(const std::vector<TrialRecord>& records);
+
 // A table shaped like the paper's: method, success % [95 % CI], success % of the solvable
 // trials, collisions/trial, outcomes, time, path, clearance, emergency activations, compute;
 // then the paired comparison of every method with the first; with the seed set, the number
