@@ -55,6 +55,15 @@ if(NOT SAFERPATH_SANITIZE)
   set_tests_properties(install.out_of_tree_plugin PROPERTIES LABELS install TIMEOUT 600 RUN_SERIAL ON)
 endif()
 
+# `saferpath slurm` on the one-node Slurm cluster scripts/test starts (skipped without one).
+if(NOT SAFERPATH_SANITIZE)
+  add_test(NAME slurm.end_to_end
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_end_to_end_test.sh $<TARGET_FILE:saferpath> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/slurm_end_to_end)
+  set_tests_properties(slurm.end_to_end PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "SAFERPATH_PLUGIN_PATH=")
+endif()
+
 # Refiners: MP-SVES (plugin through the registry, and its optimiser compiled in directly).
 saferpath_add_test(mp_sves_tests LABELS core
   SOURCES plugins/mp_sves_test.cpp plugins/scaling_kernels_test.cpp plugins/smoothed_score_field_test.cpp
@@ -97,7 +106,8 @@ target_include_directories(safety_nlp_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugin
 add_dependencies(solver_refiner_tests saferpath_refiner_nlopt saferpath_refiner_ipopt saferpath_refiner_scaling_nlp)
 
 # The experiment runner (closed-loop trials in the simulator, results folders).
-saferpath_add_test(experiment_tests LABELS core SOURCES experiment/runner_test.cpp LINK saferpath::experiment)
+saferpath_add_test(experiment_tests LABELS core SOURCES experiment/runner_test.cpp experiment/sweep_test.cpp experiment/shards_test.cpp
+  LINK saferpath::experiment nlohmann_json::nlohmann_json)
 # Seeded mutations of the shipped configs: validation never crashes; what it accepts runs.
 saferpath_add_test(config_mutation_tests LABELS core SOURCES config/mutation_test.cpp LINK saferpath::experiment opencv_core)
 # The model tools: the training smoke test and the dataset/label known answers (Debian's

@@ -9,7 +9,10 @@ add_executable(saferpath
   replay_inputs.cpp
   schema_tables.cpp
   topomap_command.cpp
-  dataset_command.cpp)
+  dataset_command.cpp
+  merge_command.cpp
+  slurm_command.cpp
+  slurm_scripts.cpp)
 target_link_libraries(saferpath PRIVATE saferpath::core saferpath::experiment opencv_imgcodecs opencv_imgproc
                       opencv_videoio saferpath_warnings)
 set_target_properties(saferpath PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

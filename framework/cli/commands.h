@@ -17,6 +17,8 @@ int run(const Arguments& args);
 int replay(const Arguments& args);
 int topomap_record(const Arguments& args);
 int dataset_generate(const Arguments& args);
+int merge(const Arguments& args);
+int slurm(const Arguments& args);
 
 // The one rule for plugin libraries that failed to load (docs/cli.md, "Exit codes"): every
 // command carries on with the libraries that loaded (each failure was printed as it happened),

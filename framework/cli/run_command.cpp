@@ -6,14 +6,18 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
 #include "commands.h"
 #include "exit_codes.h"
 #include "saferpath/experiment/runner.h"
+#include "saferpath/experiment/shell_words.h"
 
 namespace saferpath::cli {
 namespace {
+
+using experiment::shell_word;
 
 std::atomic<int> g_interrupt{0};  // the signal that asked the run to stop, 0 = none
 
@@ -26,16 +30,6 @@ extern "C" void on_interrupt(int signal_number) {
   }
 }
 
-// Quoted for a POSIX shell.
-std::string shell_word(const std::string& word) {
-  if (!word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=:,") ==
-                           std::string::npos)
-    return word;
-  std::string out = "'";
-  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 // The command that finishes an interrupted run: the same experiment, seeds, trials and
 // overrides, into the same folder.
 std::string resume_command(const Arguments& args, const std::string& out) {
@@ -43,6 +37,7 @@ std::string resume_command(const Arguments& args, const std::string& out) {
   if (args.has("--seeds")) command += " --seeds " + shell_word(args.value("--seeds"));
   if (args.has("--trials")) command += " --trials " + shell_word(args.value("--trials"));
   for (const std::string& s : args.values("--set")) command += " --set " + shell_word(s);
+  if (args.has("--shard")) command += " --shard " + shell_word(args.value("--shard"));
   return command + " --out " + shell_word(out) + " --resume";
 }
 
@@ -70,6 +65,17 @@ int run(const Arguments& args) {
   const std::string default_out = doc.spec.name + (seed_set == experiment::SeedSet::kTuning ? "_tuning" : "");
   options.out_dir = args.value("--out", (std::filesystem::path("results") / default_out).string());
   options.resume = args.has("--resume");
+  if (args.has("--shard")) {
+    try {
+      options.shard = experiment::parse_shard(args.value("--shard"));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+    const long units = static_cast<long>(options.trials.value_or(doc.spec.trials)) * static_cast<long>(doc.spec.methods.size());
+    if (options.shard->count > units)
+      throw UsageError("--shard " + args.value("--shard") + ": the experiment has " + std::to_string(units) +
+                       " (trial, method) units, so at most " + std::to_string(units) + " shards");
+  }
   options.quiet = args.has("--quiet");
   options.progress_bar = isatty(STDERR_FILENO) != 0;
   for (const LibraryInfo& l : registry.libraries()) options.plugin_libraries.push_back(l.path);
@@ -89,6 +95,13 @@ int run(const Arguments& args) {
                                                                      : "the trials in progress were finished")
               << "); no summary was written. Finish it with:\n  " << resume_command(args, options.out_dir) << "\n";
     return 128 + signal_number;
+  }
+  if (options.shard) {
+    std::cout << "shard " << options.shard->index << "/" << options.shard->count << ": " << r.trials_total
+              << " (trial, method) units in " << experiment::shard_folder(options.out_dir, options.shard->index) << " ("
+              << r.trials_run << " run, " << r.trials_resumed << " resumed); once every shard has finished:\n  saferpath merge "
+              << shell_word(options.out_dir) << "\n";
+    return with_load_failures(registry, kExitOk);
   }
   std::cout << experiment::summary_markdown(doc.spec, r.summaries) << "\n"
             << "results: " << options.out_dir << " (" << r.trials_run << " trials run, " << r.trials_resumed

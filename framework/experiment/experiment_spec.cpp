@@ -4,6 +4,7 @@
 
 #include "saferpath/config_schemas.h"
 #include "saferpath/config_validation.h"
+#include "saferpath/experiment/sweep.h"
 #include "saferpath/pipeline_document.h"
 #include "saferpath/sim/world_schema.h"
 
@@ -122,7 +123,7 @@ ExperimentDocument load_experiment(const std::string& path, const std::vector<st
                                    PluginRegistry& registry, SeedSet seeds) {
   ExperimentDocument doc;
   doc.path = path;
-  ValidatedDocument loaded = load_validated_document(path, overrides, registry, experiment_schema());
+  ValidatedDocument loaded = load_validated_document(path, overrides, registry, experiment_schema(), expand_sweep);
   doc.tree = std::move(loaded.tree);
   doc.parameters = std::move(loaded.parameters);
   const Parameters& p = doc.parameters;

@@ -20,12 +20,11 @@
 
 #include "saferpath/config_validation.h"
 #include "saferpath/experiment/figures.h"
+#include "saferpath/experiment/shards.h"
 #include "saferpath/experiment/progress_line.h"
 #include "saferpath/experiment/records.h"
 #include "saferpath/experiment/topomap_recording.h"
-#include "saferpath/version.h"
-#include "saferpath_git_revision.h"
-#include "file_digest.h"
+#include "results_files.h"
 #include "results_lock.h"
 #include "text_files.h"
 #include "worker_processes.h"
@@ -43,11 +42,27 @@ struct Task {
 // Refuses a results folder whose records cannot be resumed into `spec`: one (method, trial)
 // recorded twice (two runs wrote the folder at once), or trials past the ones asked for
 // (`--trials` below the folder's count would summarise fewer than it holds).
-void check_resumable(const std::vector<TrialRecord>& records, const ExperimentSpec& spec, const fs::path& file) {
+// In a shard's folder, a record of a unit of another shard (a run with another shard count) is
+// refused too.
+void check_resumable(const std::vector<TrialRecord>& records, const ExperimentSpec& spec, const fs::path& file,
+                     const std::optional<Shard>& shard) {
   std::map<std::pair<std::string, int>, std::size_t> seen;
+  std::map<std::string, std::size_t> method_index;
+  for (std::size_t m = 0; m < spec.methods.size(); ++m) method_index[spec.methods[m].name] = m;
+  const std::size_t units = static_cast<std::size_t>(spec.trials) * spec.methods.size();
   int highest = -1;
   for (std::size_t i = 0; i < records.size(); ++i) {
     const TrialRecord& r = records[i];
+    if (shard) {
+      const auto m = method_index.find(r.method);
+      const std::size_t unit = static_cast<std::size_t>(r.trial) * spec.methods.size() + (m == method_index.end() ? 0 : m->second);
+      if (m == method_index.end() || r.trial < 0 || !shard_units(units, *shard).contains(unit))
+        throw std::runtime_error("cannot resume: " + file.string() + " record " + std::to_string(i + 1) + " (trial " +
+                                 std::to_string(r.trial) + ", method " + r.method + ") is not a unit of shard " +
+                                 std::to_string(shard->index) + "/" + std::to_string(shard->count) +
+                                 ": the folder was run with another shard count, trial count or method list; "
+                                 "run the shard into an empty folder");
+    }
     const auto [it, fresh] = seen.emplace(std::make_pair(r.method, r.trial), i + 1);
     if (!fresh)
       throw std::runtime_error("cannot resume: " + file.string() + " holds trial " + std::to_string(r.trial) +
@@ -69,14 +84,12 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
                          std::ostream& progress) {
   ExperimentSpec spec = doc.spec;
   if (options.trials) spec.trials = *options.trials;
-  const fs::path out(options.out_dir);
+  const fs::path out = options.shard ? fs::path(shard_folder(options.out_dir, options.shard->index)) : fs::path(options.out_dir);
   if (spec.has_topomap) spec.topomap.cache_dir = (out / "topomaps").string();
   fs::create_directories(out);
   const ResultsLock lock(out);  // one run per folder at a time
   const fs::path trials_path = out / "trials.jsonl", timings_path = out / "timings.jsonl";
-  // The seed set heads the file: a folder of tuning trials never resumes as evaluation trials.
-  const std::string config = "# seeds: " + std::string(to_string(spec.seed_set)) + " (base " +
-                             std::to_string(spec.seed) + ")\n" + to_yaml(to_config_node(doc.parameters));
+  const std::string config = results_config_text(doc, spec);
 
   // Resume only into a folder of the same configuration.
   std::vector<TrialRecord> records;
@@ -89,26 +102,28 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
                                " differs from this experiment's resolved configuration");
     records = read_trial_records(trials_path.string());
     timings = read_trial_timings(timings_path.string());
-    check_resumable(records, spec, trials_path);
+    check_resumable(records, spec, trials_path, options.shard);
     // Drop whatever a killed run left half-written: rewrite both files with the complete records.
-    std::string trial_lines, timing_lines;
-    for (const TrialRecord& r : records) trial_lines += to_json_line(r) + "\n";
-    for (const TrialTimings& t : timings) timing_lines += to_json_line(t) + "\n";
-    write_text_file(trials_path, trial_lines);
-    write_text_file(timings_path, timing_lines);
+    write_record_files(out, records, timings);
   }
   write_text_file(out / "config.yaml", config);
+  // A shard's manifest says it finished: gone until this run has.
+  if (options.shard) fs::remove(out / "manifest.json");
 
   std::set<std::pair<std::string, int>> done;
   for (const TrialRecord& r : records) done.insert({r.method, r.trial});
+  // A shard runs its range of the (trial, method) units, trial-major.
+  const std::size_t unit_count = static_cast<std::size_t>(spec.trials) * spec.methods.size();
+  const UnitRange units = options.shard ? shard_units(unit_count, *options.shard) : UnitRange{0, unit_count};
   std::vector<Task> tasks;
   for (int t = 0; t < spec.trials; ++t)
     for (std::size_t m = 0; m < spec.methods.size(); ++m)
-      if (!done.count({spec.methods[m].name, t})) tasks.push_back({t, m});
+      if (units.contains(static_cast<std::size_t>(t) * spec.methods.size() + m) && !done.count({spec.methods[m].name, t}))
+        tasks.push_back({t, m});
 
   RunResult result;
   result.trials_resumed = static_cast<int>(records.size());
-  result.trials_total = spec.trials * static_cast<int>(spec.methods.size());
+  result.trials_total = static_cast<int>(units.last - units.first);
   const auto stopping = [&] { return options.stop_requested && options.stop_requested(); };
   JsonlAppender trial_file(trials_path.string()), timing_file(timings_path.string());
   Logger logger(doc.log_level);
@@ -136,6 +151,8 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
 
   // Methods finished per trial (resumed ones included): a trial is done when all are.
   std::vector<int> methods_done(trial_count, 0);
+  std::vector<int> methods_in_run(trial_count, 0);  // this run's units (a shard's) of each trial
+  for (std::size_t u = units.first; u < units.last; ++u) ++methods_in_run[u / spec.methods.size()];
   for (const TrialRecord& r : records)
     if (r.trial >= 0 && static_cast<std::size_t>(r.trial) < trial_count) ++methods_done[static_cast<std::size_t>(r.trial)];
   std::size_t last_width = 0;
@@ -144,11 +161,14 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double fraction = tasks.empty() ? 1.0 : static_cast<double>(written) / tasks.size();
     const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0.0;
-    int trials_done = 0;
-    for (int n : methods_done) trials_done += n == static_cast<int>(spec.methods.size()) ? 1 : 0;
+    int trials_done = 0, trials_in_run = 0;
+    for (std::size_t t = 0; t < trial_count; ++t) {
+      trials_in_run += methods_in_run[t] > 0 ? 1 : 0;
+      trials_done += methods_in_run[t] > 0 && methods_done[t] == methods_in_run[t] ? 1 : 0;
+    }
     std::vector<MethodProgress> methods;
     for (const MethodSpec& m : spec.methods) methods.push_back({m.name, tally[m.name].first, tally[m.name].second});
-    const std::string line = progress_line(trials_done, spec.trials, elapsed, eta, written > 0, methods);
+    const std::string line = progress_line(trials_done, trials_in_run, elapsed, eta, written > 0, methods);
     if (options.progress_bar) {
       // Redrawn in place: blank what a longer previous line left.
       progress << "\r" << line << std::string(last_width > line.size() ? last_width - line.size() : 0, ' ')
@@ -288,48 +308,20 @@ RunResult run_experiment(const ExperimentDocument& doc, const PluginRegistry& re
     return result;
   }
   if (result.trials_resumed > 0) {
-    // Trial-major, methods in the experiment's order: the order one uninterrupted run writes.
-    std::map<std::string, std::size_t> method_index;
-    for (std::size_t m = 0; m < spec.methods.size(); ++m) method_index[spec.methods[m].name] = m;
-    const auto key = [&](const std::string& method, int trial) { return std::make_pair(trial, method_index[method]); };
-    std::stable_sort(records.begin(), records.end(),
-                     [&](const TrialRecord& a, const TrialRecord& b) { return key(a.method, a.trial) < key(b.method, b.trial); });
-    std::stable_sort(timings.begin(), timings.end(), [&](const TrialTimings& a, const TrialTimings& b) {
-      return key(a.method, a.trial) < key(b.method, b.trial);
-    });
-    std::string trial_lines, timing_lines;
-    for (const TrialRecord& r : records) trial_lines += to_json_line(r) + "\n";
-    for (const TrialTimings& t : timings) timing_lines += to_json_line(t) + "\n";
-    write_text_file(trials_path, trial_lines);
-    write_text_file(timings_path, timing_lines);
+    sort_canonically(spec, records, timings);
+    write_record_files(out, records, timings);
   }
-
-  result.summaries = summarize(spec, records, timings);
-  write_text_file(out / "summary.csv", summary_csv(result.summaries));
-  write_text_file(out / "trials.csv", trials_csv(records));
-  write_text_file(out / "summary.md", summary_markdown(spec, result.summaries));
-  if (options.figures && spec.paths_figure)
-    for (const MethodSpec& m : spec.methods)
-      write_paths_figure(spec, m.name, records, (out / ("paths_" + m.name + ".png")).string());
-
-  nlohmann::json manifest = {{"saferpath_version", SAFERPATH_VERSION_STRING},
-                             {"git_revision", SAFERPATH_GIT_REVISION},
-                             {"experiment", spec.name},
-                             {"experiment_file", doc.path},
-                             {"seed", spec.seed},
-                             {"seed_set", to_string(spec.seed_set)},
-                             {"evaluation_seed", spec.evaluation_seed},
-                             {"tuning_seed", spec.has_tuning_seed ? nlohmann::json(spec.tuning_seed) : nlohmann::json()},
-                             {"trials", spec.trials},
-                             {"trial_seeds", nlohmann::json::array()},
-                             {"plugin_libraries", nlohmann::json::array()},
-                             {"jobs", jobs},
-                             {"workers", options.workers == Workers::kProcesses ? "processes" : "threads"},
-                             {"host_threads", std::thread::hardware_concurrency()}};
-  for (int t = 0; t < spec.trials; ++t) manifest["trial_seeds"].push_back(trial_seed(spec.seed, t));
-  for (const std::string& library : options.plugin_libraries)
-    manifest["plugin_libraries"].push_back({{"path", library}, {"sha256", file_sha256(library)}});
-  write_text_file(out / "manifest.json", manifest.dump(2) + "\n");
+  nlohmann::json manifest =
+      results_manifest(doc, spec, options.plugin_libraries, jobs, options.workers == Workers::kProcesses);
+  if (options.shard) {
+    // No summary of a part: `saferpath merge` writes it for the whole. The manifest marks the
+    // shard finished and says which units it holds.
+    manifest["shard"] = {{"index", options.shard->index}, {"count", options.shard->count},
+                         {"first_unit", units.first}, {"last_unit", units.last}, {"units", units.last - units.first}};
+    write_text_file(out / "manifest.json", manifest.dump(2) + "\n");
+    return result;
+  }
+  result.summaries = write_summary_files(spec, records, timings, out, options.figures, manifest);
   return result;
 }
 

@@ -182,45 +182,45 @@ void ConfigLoader::apply_overrides(ConfigNode& root, const std::vector<std::stri
     }
     // `extends:` in the value, as in any mapping; relative paths from the working directory.
     Resolver().resolve(value, fs::current_path().string());
+    set_at_path(root, path, std::move(value), where);
+  }
+}
 
-    std::vector<std::string> keys;
-    std::stringstream parts(path);
-    for (std::string k; std::getline(parts, k, '.');) {
-      if (k.empty()) throw error_at(where, path, text, "empty key in the key path");
-      keys.push_back(k);
+void ConfigLoader::set_at_path(ConfigNode& root, const std::string& path, ConfigNode value, const SourceLocation& where) {
+  std::vector<std::string> keys;
+  std::stringstream parts(path);
+  for (std::string k; std::getline(parts, k, '.');) {
+    if (k.empty()) throw error_at(where, path, value.summary(), "empty key in the key path");
+    keys.push_back(k);
+  }
+  if (keys.empty()) throw error_at(where, path, value.summary(), "empty key path");
+  if (!root.is_map()) root = ConfigNode::map(where);
+  ConfigNode* node = &root;
+  std::string walked;
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    walked += (walked.empty() ? "" : ".") + keys[i];
+    ConfigNode* next = node->find(keys[i]);
+    if (next == nullptr || next->is_null()) {
+      if (value.is_null()) return;  // removing a key that is not there: nothing to do
+      next = &node->set(keys[i], ConfigNode::map(where), where);
     }
-    if (!root.is_map()) root = ConfigNode::map(where);
-    ConfigNode* node = &root;
-    std::string walked;
-    for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
-      walked += (walked.empty() ? "" : ".") + keys[i];
-      ConfigNode* next = node->find(keys[i]);
-      if (next == nullptr || next->is_null()) {
-        if (value.is_null()) {  // removing a key that is not there: nothing to do
-          node = nullptr;
-          break;
-        }
-        next = &node->set(keys[i], ConfigNode::map(where), where);
+    if (!next->is_map()) {
+      // A plugin shorthand ("refiner: passthrough") becomes {plugin: passthrough}.
+      if (next->is_scalar()) {
+        ConfigNode expanded = ConfigNode::map(next->location());
+        expanded.set("plugin", *next, next->location());
+        *next = std::move(expanded);
+      } else {
+        throw error_at(where, walked, next->summary(),
+                       "cannot set a key inside a " + std::string(next->is_sequence() ? "list" : "value"));
       }
-      if (!next->is_map()) {
-        // A plugin shorthand ("refiner: passthrough") becomes {plugin: passthrough}.
-        if (next->is_scalar()) {
-          ConfigNode expanded = ConfigNode::map(next->location());
-          expanded.set("plugin", *next, next->location());
-          *next = std::move(expanded);
-        } else {
-          throw error_at(where, walked, next->summary(), "cannot set a key inside a " +
-                                                             std::string(next->is_sequence() ? "list" : "value"));
-        }
-      }
-      node = next;
     }
-    if (node == nullptr) continue;
-    if (value.is_null()) {
-      node->erase(keys.back());  // "k=null" (or "k=") removes the key: its default applies again
-    } else {
-      node->set(keys.back(), std::move(value), where);
-    }
+    node = next;
+  }
+  if (value.is_null()) {
+    node->erase(keys.back());  // "k=null" (or "k=") removes the key: its default applies again
+  } else {
+    node->set(keys.back(), std::move(value), where);
   }
 }
 

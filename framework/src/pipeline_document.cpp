@@ -44,10 +44,12 @@ void resolve_plugin_paths(ConfigNode& tree) {
 }  // namespace
 
 ValidatedDocument load_validated_document(const std::string& path, const std::vector<std::string>& overrides,
-                                          PluginRegistry& registry, const ParameterSchema& schema) {
+                                          PluginRegistry& registry, const ParameterSchema& schema,
+                                          const std::function<void(ConfigNode&)>& before_validation) {
   ValidatedDocument doc;
   doc.tree = ConfigLoader().load_file(path);
   ConfigLoader::apply_overrides(doc.tree, overrides);
+  if (before_validation) before_validation(doc.tree);
   resolve_plugin_paths(doc.tree);
   registry.load_directories(PluginRegistry::search_path(plugin_paths_of(doc.tree)));
   doc.parameters = ParameterValidator(&registry).validate_or_throw(doc.tree, schema);

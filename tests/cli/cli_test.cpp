@@ -457,3 +457,78 @@ TEST(Cli, EveryShippedPipelineAndExperimentValidates) {
 }
 
 }  // namespace
+
+TEST(Cli, ShardsRunIntoTheirFoldersAndMergePrintsTheWholeTable) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / "saferpath_cli_shards";
+  fs::remove_all(out);
+  const std::string smoke = source("configs/experiments/smoke_corridor.yaml");
+  for (const char* bad : {"2/2", "1", "x/3"}) {
+    const Result r = run("run " + smoke + " --trials 1 --shard " + bad + " --out " + out.string());
+    EXPECT_EQ(r.code, 1) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("--shard"), std::string::npos) << r.output;
+  }
+  Result r = run("run " + smoke + " --trials 1 --shard 0/3 --out " + out.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("has 2 (trial, method) units, so at most 2 shards"), std::string::npos) << r.output;
+
+  r = run("run " + smoke + " --trials 1 --quiet --shard 0/2 --out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("shard 0/2: 1 (trial, method) units in " + (out / "shards" / "0").string()), std::string::npos)
+      << r.output;
+  r = run("merge " + out.string());
+  EXPECT_EQ(r.code, 4) << r.output;
+  EXPECT_NE(r.output.find("shard 1 of 2 is missing"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("saferpath run " + smoke + " --trials 1 --shard 1/2 --out " + out.string() + " --resume"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(run("run " + smoke + " --trials 1 --quiet --shard 1/2 --out " + out.string()).code, 0);
+  r = run("merge " + out.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("| SaferPath | 1 |"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 (trial, method) units merged from 2 shards"), std::string::npos) << r.output;
+  EXPECT_EQ(run("merge").code, 1);
+  fs::remove_all(out);
+}
+
+TEST(Cli, SlurmWritesAnArrayJobAndADependentMergeWithoutSubmittingOnADryRun) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / "saferpath_cli_slurm";
+  fs::remove_all(out);
+  const std::string smoke = source("configs/experiments/smoke_corridor.yaml");
+  const Result r = run("slurm " + smoke + " --shards 4 --out " + out.string() +
+                       " --cpus 2 --partition gpu_small --time 1:30:00 --mem 4G --setup 'module load gcc' "
+                       "--sbatch-option=--constraint=avx2 --set seed=9 --dry-run");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("4 shards, 8 units, 2 CPUs each"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("sbatch --dependency=afterok:$id " + (out / "slurm" / "merge.sbatch").string()), std::string::npos)
+      << r.output;
+  std::ifstream in(out / "slurm" / "shards.sbatch");
+  const std::string script((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::string& line :
+       {std::string("#SBATCH --array=0-3\n"), std::string("#SBATCH --cpus-per-task=2\n"), std::string("#SBATCH --partition=gpu_small\n"),
+        std::string("#SBATCH --time=1:30:00\n"), std::string("#SBATCH --mem=4G\n"), std::string("#SBATCH --constraint=avx2\n"),
+        "#SBATCH --output=" + out.string() + "/slurm/logs/shard_%a.out\n", std::string("module load gcc\n"),
+        " run " + smoke + " --seeds evaluation --set seed=9 --shard \"${SLURM_ARRAY_TASK_ID}/4\" --out " + out.string() +
+            " --resume --jobs \"${SLURM_CPUS_PER_TASK:-1}\"\n"})
+    EXPECT_NE(script.find(line), std::string::npos) << line << " not in:\n" << script;
+  // Every #SBATCH line comes before the first command (sbatch stops reading them there).
+  EXPECT_LT(script.rfind("#SBATCH"), script.find("set -euo pipefail"));
+  std::ifstream merge_in(out / "slurm" / "merge.sbatch");
+  const std::string merge((std::istreambuf_iterator<char>(merge_in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(merge.find(" merge " + out.string() + "\n"), std::string::npos) << merge;
+  EXPECT_FALSE(fs::exists(out / "shards"));  // nothing ran
+
+  // Refused before anything is written: too many shards, a bad Slurm value, a bad experiment.
+  fs::remove_all(out);
+  Result bad = run("slurm " + smoke + " --shards 9 --out " + out.string() + " --dry-run");
+  EXPECT_EQ(bad.code, 1) << bad.output;
+  EXPECT_NE(bad.output.find("at most 8 shards"), std::string::npos) << bad.output;
+  bad = run("slurm " + smoke + " --shards 2 --time 'one hour' --out " + out.string() + " --dry-run");
+  EXPECT_EQ(bad.code, 1) << bad.output;
+  EXPECT_NE(bad.output.find("--time 'one hour'"), std::string::npos) << bad.output;
+  bad = run("slurm " + smoke + " --shards 2 --out " + out.string() + " --set trials=0 --dry-run");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("trials"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(out));
+}

@@ -101,6 +101,12 @@ class ConfigLoader {
   // applies again (or, for an experiment's `methods.NAME`, the method is dropped). Types and
   // key names are checked later, by validation.
   static void apply_overrides(ConfigNode& root, const std::vector<std::string>& assignments);
+
+  // Sets the dotted `path` ("a.b.c") of `root` to `value`, as one override does: missing maps
+  // are created (with location `where`), a plugin shorthand scalar becomes {plugin: ...}, a
+  // null `value` removes the key. Throws ConfigError at `where` for an empty key or a path
+  // through a list or value.
+  static void set_at_path(ConfigNode& root, const std::string& path, ConfigNode value, const SourceLocation& where);
 };
 
 // Deep merge: `overlay` onto `base` (maps merge recursively, everything else replaces). Two

@@ -2,6 +2,7 @@
 // Loading a pipeline file end to end: YAML + extends + --set, plugin discovery, validation.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,9 +35,12 @@ struct ValidatedDocument {
 
 // Loads `path` (YAML + extends), applies `overrides`, loads the plugins of its search path
 // (SAFERPATH_PLUGIN_PATH, its plugin_paths:, the built-in folder) into `registry`, and
-// validates it strictly against `schema`. Throws ConfigError listing every problem.
+// validates it strictly against `schema`. `before_validation`, when given, rewrites the tree
+// between the overrides and the validation (an experiment's sweep expansion). Throws
+// ConfigError listing every problem.
 ValidatedDocument load_validated_document(const std::string& path, const std::vector<std::string>& overrides,
-                                          PluginRegistry& registry, const ParameterSchema& schema);
+                                          PluginRegistry& registry, const ParameterSchema& schema,
+                                          const std::function<void(ConfigNode&)>& before_validation = {});
 
 // Loads `path`, applies `overrides` ("a.b=value"), loads the plugins of the search path
 // (SAFERPATH_PLUGIN_PATH, the file's plugin_paths:, the built-in folder) into `registry`, and
