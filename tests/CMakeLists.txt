@@ -39,7 +39,7 @@ saferpath_add_test(pipeline_tests LABELS core
   SOURCES pipeline/pipeline_test.cpp)
 saferpath_add_test(cli_tests LABELS core
   SOURCES cli/cli_test.cpp)
-add_dependencies(cli_tests saferpath)
+add_dependencies(cli_tests saferpath saferpath_plugins)
 
 # The generated configuration reference must match docs/configuration.md.
 add_test(NAME docs.configuration_reference_is_current
@@ -124,10 +124,8 @@ add_dependencies(learning_data_tests saferpath_guidance_route saferpath_guidance
 # Forked worker processes, in a program of their own (fork copies only the calling thread).
 saferpath_add_test(worker_process_tests LABELS core SOURCES experiment/worker_processes_test.cpp LINK saferpath::experiment)
 target_include_directories(worker_process_tests PRIVATE ${PROJECT_SOURCE_DIR}/framework/experiment)
-add_dependencies(worker_process_tests saferpath_guidance_route saferpath_mapper_tsm saferpath_depth_sim_depth
-                 saferpath_refiner_mp_sves saferpath_supervisor_emergency_indicator saferpath_tracker_mpc saferpath_tracker_pd)
-add_dependencies(experiment_tests saferpath_guidance_fixed saferpath_mapper_tsm saferpath_depth_sim_depth
-                 saferpath_refiner_mp_sves saferpath_supervisor_emergency_indicator saferpath_tracker_mpc saferpath_tracker_pd)
+add_dependencies(worker_process_tests saferpath_plugins)
+add_dependencies(experiment_tests saferpath_plugins)
 
 # Guidance for simulated experiments: `route` (OMPL; its planner compiled in directly) and `explore`.
 saferpath_add_test(guidance_tests LABELS core SOURCES plugins/route_guidance_test.cpp plugins/route_plan_cache_test.cpp plugins/explore_guidance_test.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/route_planner.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/plan_cache.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/ompl_log_router.cpp LINK saferpath::sim saferpath_ompl)

@@ -58,7 +58,11 @@ std::string submit(const std::string& options, const fs::path& script) {
   const std::string id = trimmed(r.output.substr(0, r.output.find(';')));
   if (r.status != 0 || id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
     throw std::runtime_error("sbatch could not submit " + script.string() + " (exit " + std::to_string(r.status) +
-                             "): " + trimmed(r.output) + (r.status == 127 ? " (is Slurm installed here?)" : ""));
+                             "): " + trimmed(r.output) +
+                             (r.status == 127 ? "\n(is Slurm installed here?)"
+                                              : "\n(is this a submit host of the cluster? sbatch reads $SLURM_CONF or "
+                                                "/etc/slurm/slurm.conf; the scripts are written, submit them by hand with "
+                                                "the commands --dry-run prints)"));
   return id;
 }
 
