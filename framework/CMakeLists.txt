@@ -7,7 +7,10 @@ add_library(saferpath_core SHARED
   src/config_loader.cpp
   src/config_node.cpp
   src/config_schemas.cpp
+  src/config_scalars.cpp
   src/config_validation.cpp
+  src/name_suggestion.cpp
+  src/parameters_to_config.cpp
   src/frame_overlay.cpp
   src/geometry.cpp
   src/interfaces.cpp
@@ -19,6 +22,7 @@ add_library(saferpath_core SHARED
   src/plugin_registry.cpp
   src/elf_check.cpp
   src/shipped_configs.cpp
+  src/solve_time_limit.cpp
   src/random.cpp
   src/robot_description.cpp
   src/score_field.cpp

@@ -22,6 +22,8 @@ add_subdirectory(simd)
 add_subdirectory(refiner/common)
 # Code shared by the learned-model plugins (gnm, vint, nomad, depth_anything_v2).
 add_subdirectory(models_common)
+# The Ipopt set-up of every plugin that solves with Ipopt (ipopt, scaling_nlp, mpc).
+add_subdirectory(ipopt_common)
 
 foreach(folder IN LISTS SAFERPATH_PLUGIN_FOLDERS)
   add_subdirectory(${folder})

@@ -27,7 +27,7 @@ saferpath_add_test(core_tests LABELS core
   LINK opencv_calib3d opencv_imgproc)
 saferpath_add_test(config_tests LABELS core
   SOURCES config/config_loader_test.cpp config/validation_test.cpp config/robot_config_test.cpp
-          config/test_registry.cpp)
+          config/test_registry.cpp config/parameter_binding_test.cpp)
 saferpath_add_test(plugin_tests LABELS core
   SOURCES plugins/plugin_loading_test.cpp plugins/minimal_plugins_test.cpp)
 add_dependencies(plugin_tests saferpath_fixture_plugins)
@@ -66,8 +66,8 @@ endif()
 
 # Refiners: MP-SVES (plugin through the registry, and its optimiser compiled in directly).
 saferpath_add_test(mp_sves_tests LABELS core
-  SOURCES plugins/mp_sves_test.cpp plugins/scaling_kernels_test.cpp plugins/smoothed_score_field_test.cpp
-          ${PROJECT_SOURCE_DIR}/plugins/refiner/mp_sves/sves_optimizer.cpp
+  SOURCES plugins/mp_sves_test.cpp plugins/scaling_kernels_test.cpp plugins/lane_dispatch_test.cpp plugins/smoothed_score_field_test.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/refiner/mp_sves/sves_optimizer.cpp ${PROJECT_SOURCE_DIR}/plugins/refiner/mp_sves/sves_parameters.cpp
   LINK Eigen3::Eigen saferpath_refiner_common)
 target_include_directories(mp_sves_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/refiner/mp_sves)
 add_dependencies(mp_sves_tests saferpath_refiner_mp_sves)
@@ -101,7 +101,8 @@ saferpath_add_test(solver_refiner_tests LABELS core SOURCES plugins/solver_refin
 saferpath_add_test(safety_nlp_tests LABELS core
   SOURCES plugins/safety_nlp_test.cpp ${PROJECT_SOURCE_DIR}/plugins/refiner/ipopt/safety_nlp.cpp
           ${PROJECT_SOURCE_DIR}/plugins/refiner/ipopt/control_rollout.cpp
-  LINK saferpath_refiner_common saferpath_ipopt)
+          ${PROJECT_SOURCE_DIR}/plugins/refiner/ipopt/ipopt_parameters.cpp
+  LINK saferpath_refiner_common saferpath_ipopt_common)
 target_include_directories(safety_nlp_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/refiner/ipopt)
 add_dependencies(solver_refiner_tests saferpath_refiner_nlopt saferpath_refiner_ipopt saferpath_refiner_scaling_nlp)
 

@@ -85,6 +85,30 @@ std::string schema_markdown_table(const ParameterSchema& schema) {
   return out.str();
 }
 
+namespace {
+
+// The thresholds that decide "safe", each with what it means (one place for all of them).
+std::string safety_thresholds_section() {
+  return R"(## Safety thresholds
+
+Every score field is signed: below 0 free floor (more negative = farther from obstacles), above 0
+obstacle, 0 the boundary (`saferpath::kObstacleBoundary`). What decides "safe", and where:
+
+| threshold | key | default | meaning |
+|---|---|---|---|
+| refinement threshold δ | `threshold` of `mp_sves`, `nlopt`, `ipopt`, `scaling_nlp` | `-0.08` | A refinement is feasible when every point of its dense tube scores <= δ: stations every 2 cm from `tube_first_pose`, 5 points across the tube width (`saferpath::verify_feasibility`). A negative δ keeps a margin inside free floor. |
+| search margin | `search_margin` of the same refiners | `0.02` | The search itself demands <= δ - margin, on its sparser tube (`tube_lateral_points`, `tube_interpolation`), so that its answers survive the dense check against δ. 0 = the official code's search. |
+| passthrough threshold | `threshold` of `passthrough` | `0.0` | The unchanged guidance is feasible when every waypoint (not a tube) scores <= it: the "w/o MP-SVES" control. |
+| tube width d | `tube_width` / `tube_margin` of the refiners, else `robot.width` | `robot.width` | The width of every tube a refiner searches and verifies, and of the emergency indicator's check of claims no refiner verified (`mp_sves` with `verify: false`). |
+| safest sample | none (the obstacle boundary) | `0` | A guidance with `sample_choice: safest` follows the sample whose tube (robot width, 2 cm stations) has the lowest largest score; ties go to the fewest points above 0. |
+| free space for the rotation | `free_below` of `emergency_indicator` | `0` | A near-field point counts as free when it scores below this; the indicator turns toward the side with more free points. |
+| robot body | `robot.footprint` | circle, r 0.15 m | The body the simulator checks collisions and clearance with; planning never uses it (it uses `robot.width`). |
+
+)";
+}
+
+}  // namespace
+
 std::string configuration_reference(const PluginRegistry& registry) {
   std::ostringstream out;
   out << "# Configuration reference\n\n"
@@ -94,6 +118,7 @@ std::string configuration_reference(const PluginRegistry& registry) {
       << "values and missing required keys are errors that name the file, line, column, key and rule.\n"
       << "Any mapping may `extends:` other files (see docs/config-files.md). Plugin blocks are\n"
       << "`{plugin: NAME, ...parameters}` or just `NAME` when every parameter keeps its default.\n\n"
+      << safety_thresholds_section()
       << "## Pipeline file\n\n"
       << "The top level of a pipeline file (`saferpath validate`, `saferpath dry-run`).\n\n"
       << schema_markdown_table(pipeline_document_schema()) << "\n"

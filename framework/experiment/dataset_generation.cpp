@@ -160,11 +160,11 @@ ParameterSchema dataset_schema() {
       .unit("s")
       .range(0.0, 60.0);
   s.add_int("attempts", 8, "Worlds drawn for one trajectory before it is given up").range(1, 1000);
-  s.add_doubles("camera_pitch", {}, "Camera pitch range [lo, hi] drawn per trajectory (default: the robot's)")
+  s.add_optional(ParamType::kDoubles, "camera_pitch", "Camera pitch range [lo, hi] drawn per trajectory (default: the robot's)")
       .unit("rad")
       .length(2, 2)
       .range(-1.0, 1.0)
-      .optional();
+      ;
   s.add_enum("image_format", "jpg", {"jpg", "png"}, "Frame files (upstream datasets use jpg)");
   s.add_double("time_limit", 120.0, "Simulated time per trajectory").unit("s").range(1.0, 3600.0);
   s.add_double("goal_tolerance", 0.3, "The expert's success radius").unit("m").range(0.01, 10.0);

@@ -46,12 +46,12 @@ void read_timing(const Parameters& timing, ExperimentSpec& s) {
 ParameterSchema experiment_schema() {
   ParameterSchema mission;
   mission.add_doubles("start", {0.0, 0.0, 0.0}, "Start pose [x, y, theta] in the world").length(3, 3);
-  mission.add_doubles("goal", {}, "Goal position [x, y] (required for success: goal)").optional().length(2, 2);
+  mission.add_optional(ParamType::kDoubles, "goal", "Goal position [x, y] (required for success: goal)").length(2, 2);
   mission.add_double("goal_tolerance", 0.3, "Success radius around the goal").unit("m").greater_than(0);
   mission.add_enum("success", "goal", {"goal", "leave_region"},
                    "goal: reach the goal; leave_region: leave `region` (exploration)");
-  mission.add_doubles("region", {}, "Region [x_min, y_min, x_max, y_max] for success: leave_region")
-      .optional()
+  mission.add_optional(ParamType::kDoubles, "region", "Region [x_min, y_min, x_max, y_max] for success: leave_region")
+      
       .length(4, 4);
   mission.add_double("stuck_time", 20.0,
                      "A failed trial whose robot made no progress towards success for this long before the end "
@@ -75,12 +75,12 @@ ParameterSchema experiment_schema() {
                    "create_topomap.py)");
   topomap.add_double("spacing", 0.5, "Travel between nodes (every: distance)").unit("m").range(0.01, 100.0);
   topomap.add_double("period", 1.0, "Time between nodes (every: time)").unit("s").range(0.01, 3600.0);
-  topomap.add_double("goal_tolerance", 0.3,
+  topomap.add_optional(ParamType::kDouble, "goal_tolerance",
                      "The recorder's success radius; not set = the mission's goal_tolerance. The goal node is the "
                      "last frame before the recorder stops, so a smaller radius puts it nearer the goal")
       .unit("m")
       .range(0.01, 10.0)
-      .optional();
+      ;
 
   ParameterSchema outputs;
   outputs.add_bool("paths_figure", true, "Top-down map of every method's trials (paths_<method>.png)");
@@ -97,9 +97,9 @@ ParameterSchema experiment_schema() {
   s.add_strings("plugin_paths", {}, "Extra folders searched for plugin libraries (relative to this file)");
   s.add_int("seed", 0, "Evaluation seed base: trial i uses derive_seed(seed, \"trial/i\"); reported tables")
       .range(0, 9007199254740992.0);
-  s.add_int("tuning_seed", 0,
+  s.add_optional(ParamType::kInt, "tuning_seed",
             "Tuning seed base (`run --seeds tuning`): the trials parameters are chosen on; must differ from seed")
-      .optional()
+      
       .range(0, 9007199254740992.0);
   s.add_int("trials", 50, "Trials per method (paired: trial i is the same world for every method)").range(1, 100000);
   s.add_double("time_limit", 60.0, "Simulated time per trial").unit("s").greater_than(0).at_most(86400.0);

@@ -17,10 +17,25 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("camera model: " + what);
 }
 
+LensCoefficients lens_of(const CameraModel::Intrinsics& k) {
+  const auto& d = k.distortion;  // OpenCV's order: k1 k2 p1 p2 k3
+  LensCoefficients lens;
+  lens.fx = k.fx;
+  lens.fy = k.fy;
+  lens.cx = k.cx;
+  lens.cy = k.cy;
+  lens.k1 = d[0];
+  lens.k2 = d[1];
+  lens.p1 = d[2];
+  lens.p2 = d[3];
+  lens.k3 = d[4];
+  return lens;
+}
+
 }  // namespace
 
 CameraModel::CameraModel(const Intrinsics& intrinsics, const Mount& mount)
-    : intrinsics_(intrinsics), mount_(mount) {
+    : intrinsics_(intrinsics), lens_(lens_of(intrinsics)), mount_(mount) {
   const Intrinsics& k = intrinsics_;
   require(std::isfinite(k.fx) && k.fx > 0 && std::isfinite(k.fy) && k.fy > 0,
           "focal lengths must be finite and > 0");
@@ -67,13 +82,8 @@ std::array<double, 3> CameraModel::camera_to_robot(double X, double Y, double Z)
 std::optional<Pixel> CameraModel::project(double x, double y, double z) const {
   const auto [X, Y, Z] = robot_to_camera(x, y, z);
   if (!(Z > kMinDepth)) return std::nullopt;
-  const double xn = X / Z, yn = Y / Z;
-  const auto& d = intrinsics_.distortion;  // k1 k2 p1 p2 k3
-  const double r2 = xn * xn + yn * yn;
-  const double radial = 1.0 + r2 * (d[0] + r2 * (d[1] + r2 * d[4]));
-  const double xd = xn * radial + 2.0 * d[2] * xn * yn + d[3] * (r2 + 2.0 * xn * xn);
-  const double yd = yn * radial + d[2] * (r2 + 2.0 * yn * yn) + 2.0 * d[3] * xn * yn;
-  return Pixel{intrinsics_.fx * xd + intrinsics_.cx, intrinsics_.fy * yd + intrinsics_.cy};
+  const LensPoint<ScalarArithmetic> p = through_lens(LensTerms<ScalarArithmetic>(lens_), X / Z, Y / Z);
+  return Pixel{p.u, p.v};
 }
 
 std::optional<Point2> CameraModel::backproject(Pixel pixel) const {
@@ -124,21 +134,18 @@ GroundProjection CameraModel::project_ground_with_jacobian(Point2 ground) const 
   const double dxn_dx = (r[0] - xn * r[6]) * inv_z, dxn_dy = (r[1] - xn * r[7]) * inv_z;
   const double dyn_dx = (r[3] - yn * r[6]) * inv_z, dyn_dy = (r[4] - yn * r[7]) * inv_z;
 
-  const auto& d = intrinsics_.distortion;  // k1 k2 p1 p2 k3
-  const double k1 = d[0], k2 = d[1], p1 = d[2], p2 = d[3], k3 = d[4];
-  const double r2 = xn * xn + yn * yn;
+  const LensPoint<ScalarArithmetic> lens = through_lens(LensTerms<ScalarArithmetic>(lens_), xn, yn);
+  const double k1 = lens_.k1, k2 = lens_.k2, p1 = lens_.p1, p2 = lens_.p2, k3 = lens_.k3;
+  const double r2 = lens.r2, radial = lens.radial;
   out.in_field_of_view = r2 <= max_normalized_radius2_;
-  const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
   const double dradial = k1 + r2 * (2.0 * k2 + 3.0 * r2 * k3);  // d radial / d r2
-  const double xd = xn * radial + 2.0 * p1 * xn * yn + p2 * (r2 + 2.0 * xn * xn);
-  const double yd = yn * radial + p1 * (r2 + 2.0 * yn * yn) + 2.0 * p2 * xn * yn;
   // Distortion Jacobian d(xd, yd)/d(xn, yn); it is symmetric off the diagonal.
   const double dxd_dxn = radial + 2.0 * xn * xn * dradial + 2.0 * p1 * yn + 6.0 * p2 * xn;
   const double cross = 2.0 * xn * yn * dradial + 2.0 * p1 * xn + 2.0 * p2 * yn;
   const double dyd_dyn = radial + 2.0 * yn * yn * dradial + 6.0 * p1 * yn + 2.0 * p2 * xn;
 
   const Intrinsics& k = intrinsics_;
-  out.pixel = {k.fx * xd + k.cx, k.fy * yd + k.cy};
+  out.pixel = {lens.u, lens.v};
   out.du_dx = k.fx * (dxd_dxn * dxn_dx + cross * dyn_dx);
   out.du_dy = k.fx * (dxd_dxn * dxn_dy + cross * dyn_dy);
   out.dv_dx = k.fy * (cross * dxn_dx + dyd_dyn * dyn_dx);
@@ -148,27 +155,27 @@ GroundProjection CameraModel::project_ground_with_jacobian(Point2 ground) const 
   return out;
 }
 
-GroundProjector::GroundProjector(const CameraModel& camera) {
+namespace {
+
+GroundProjectionCoefficients ground_projection_of(const CameraModel& camera) {
+  GroundProjectionCoefficients c;
   const auto o = camera.robot_to_camera(0.0, 0.0, 0.0);
   const auto ex = camera.robot_to_camera(1.0, 0.0, 0.0);
   const auto ey = camera.robot_to_camera(0.0, 1.0, 0.0);
   for (int i = 0; i < 3; ++i) {
-    a_[3 * i + 0] = ex[i] - o[i];
-    a_[3 * i + 1] = ey[i] - o[i];
-    a_[3 * i + 2] = o[i];
+    c.a[3 * i + 0] = ex[i] - o[i];
+    c.a[3 * i + 1] = ey[i] - o[i];
+    c.a[3 * i + 2] = o[i];
   }
-  const auto& k = camera.intrinsics();
-  k1_ = k.distortion[0];
-  k2_ = k.distortion[1];
-  p1_ = k.distortion[2];
-  p2_ = k.distortion[3];
-  k3_ = k.distortion[4];
-  fx_ = k.fx;
-  fy_ = k.fy;
-  cx_ = k.cx;
-  cy_ = k.cy;
-  fov_r2_ = camera.field_of_view_radius2();
+  c.lens = camera.lens();
+  c.fov_r2 = camera.field_of_view_radius2();
+  return c;
 }
+
+}  // namespace
+
+GroundProjector::GroundProjector(const CameraModel& camera)
+    : c_(ground_projection_of(camera)), lens_(c_.lens) {}
 
 CameraModel CameraModel::resized(int width, int height) const {
   Intrinsics k = intrinsics_;

@@ -217,6 +217,26 @@ void ParameterSchema::add_check(std::function<void(const Parameters&)> check) {
   checks_.push_back(std::move(check));
 }
 
+ParameterSpec& ParameterSchema::add_optional(ParamType type, const std::string& name, std::string description) {
+  if (type == ParamType::kEnum || type == ParamType::kSection || type == ParamType::kSectionList ||
+      type == ParamType::kSectionMap || type == ParamType::kPlugin)
+    throw std::logic_error("ParameterSchema::add_optional: '" + name + "' must be a number, string, path or list");
+  return add(ParameterSpec(name, type, std::move(description))).optional();
+}
+
+void ParameterSchema::append(const ParameterSchema& other) {
+  for (const ParameterSpec& spec : other.specs_) add(spec);
+  for (const auto& check : other.checks_) checks_.push_back(check);
+  for (const auto& [old_name, new_name] : other.renamed_) renamed_.emplace_back(old_name, new_name);
+}
+
+void ParameterSchema::add_renamed(const std::string& old_name, const std::string& new_name) {
+  if (find(new_name) == nullptr || find(old_name) != nullptr)
+    throw std::logic_error("ParameterSchema::add_renamed: '" + new_name + "' must be a parameter and '" + old_name +
+                           "' must not");
+  renamed_.emplace_back(old_name, new_name);
+}
+
 ParameterSpec& ParameterSchema::add_int(const std::string& name, std::int64_t v, std::string d) {
   return add(ParameterSpec(name, ParamType::kInt, std::move(d))).default_value(v);
 }

@@ -41,25 +41,11 @@ StageOutcome run_stage(Body&& body) {
 }
 
 template <class T>
-std::unique_ptr<T> make_stage(const Parameters& section, const char* key, const RobotDescription& robot,
-                              const MissionContext* mission, TimeLimits time_limits, const PluginRegistry& registry,
-                              const Logger& logger, std::uint64_t seed, std::string& name) {
+std::unique_ptr<T> make_stage(const Parameters& section, const char* key, const PluginContext& root,
+                              std::string& name) {
   const PluginBlock& block = section.get_plugin(key);
   name = block.plugin;
-  PluginContext context;
-  context.robot = &robot;
-  context.instance = std::string("pipeline.") + key;
-  context.logger = logger.child(std::string(key) + "/" + block.plugin);
-  context.seed = derive_seed(seed, context.instance);
-  context.registry = &registry;
-  context.mission = mission;
-  context.time_limits = time_limits;
-  std::unique_ptr<Stage> stage = registry.create(block, context);
-  T* typed = dynamic_cast<T*>(stage.get());
-  if (typed == nullptr)
-    throw PluginError("plugin '" + block.plugin + "' does not implement the " + to_string(T::kKind) + " interface");
-  stage.release();
-  return std::unique_ptr<T>(typed);
+  return root.create<T>(block, std::string("pipeline.") + key);
 }
 
 }  // namespace
@@ -69,15 +55,18 @@ Pipeline::Pipeline(const Parameters& section, RobotDescription robot, const Plug
     : robot_(std::make_unique<const RobotDescription>(std::move(robot))),
       mission_(std::move(mission)),
       logger_(logger.child("pipeline")) {
-  const MissionContext* m = mission_.get();
-  guidance_ =
-      make_stage<GuidanceSource>(section, "guidance", *robot_, m, time_limits, registry, logger, seed, names_[0]);
-  mapper_ =
-      make_stage<TraversabilityMapper>(section, "mapper", *robot_, m, time_limits, registry, logger, seed, names_[1]);
-  refiner_ = make_stage<Refiner>(section, "refiner", *robot_, m, time_limits, registry, logger, seed, names_[2]);
-  supervisor_ =
-      make_stage<SafetySupervisor>(section, "supervisor", *robot_, m, time_limits, registry, logger, seed, names_[3]);
-  tracker_ = make_stage<Tracker>(section, "tracker", *robot_, m, time_limits, registry, logger, seed, names_[4]);
+  PluginContext root;  // the stages' parent: instance "", the run's seed and logger
+  root.robot = robot_.get();
+  root.logger = logger;
+  root.seed = seed;
+  root.registry = &registry;
+  root.mission = mission_.get();
+  root.time_limits = time_limits;
+  guidance_ = make_stage<GuidanceSource>(section, "guidance", root, names_[0]);
+  mapper_ = make_stage<TraversabilityMapper>(section, "mapper", root, names_[1]);
+  refiner_ = make_stage<Refiner>(section, "refiner", root, names_[2]);
+  supervisor_ = make_stage<SafetySupervisor>(section, "supervisor", root, names_[3]);
+  tracker_ = make_stage<Tracker>(section, "tracker", root, names_[4]);
   decision_timeout_ = section.get_double("decision_timeout");
   stop_on_goal_ = section.get_bool("stop_on_goal");
   concurrent_mapper_ = section.get_bool("concurrent_mapper");
@@ -188,7 +177,8 @@ const FrameReport& Pipeline::on_frame(const Observation& observation) {
       }
       sample.capture_pose = capture;
     }
-    const int best = safest_trajectory(r.guidance.samples, *r.field, robot_->width);
+    // Lowest largest tube score over the robot's width; ties: fewest points on obstacles.
+    const int best = safest_trajectory(r.guidance.samples, *r.field, robot_->width, kObstacleBoundary);
     if (best < 0) {
       fail_frame("guidance", "no finite sample to choose the safest from");
       return finish();

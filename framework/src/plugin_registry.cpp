@@ -281,7 +281,7 @@ std::unique_ptr<Stage> PluginContext::create_stage(const PluginBlock& block, con
   PluginContext sub;
   sub.robot = robot;
   sub.instance = instance.empty() ? child : instance + "." + child;
-  sub.logger = logger.child(child);
+  sub.logger = logger.child(child + "/" + block.plugin);
   sub.seed = derive_seed(seed, child);
   sub.registry = registry;
   sub.mission = mission;

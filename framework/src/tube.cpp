@@ -87,6 +87,10 @@ TubeCheck check_tube(const Trajectory& trajectory, const ScoreField& field, doub
   return result;
 }
 
+TubeCheck verify_feasibility(const Trajectory& trajectory, const ScoreField& field, const FeasibilityCheck& check) {
+  return check_tube(trajectory, field, check.width, check.threshold, 0.02, 5, check.first_pose);
+}
+
 int safest_trajectory(const std::vector<Trajectory>& candidates, const ScoreField& field, double width,
                       double threshold) {
   int best = -1;

@@ -22,10 +22,10 @@ cv::Size input_size(const Parameters& p) {
 }
 
 void add_topomap_parameters(ParameterSchema& s) {
-  s.add_path("topomap", "",
+  s.add_optional(ParamType::kPath, "topomap",
              "Folder of the topological map's goal images 0.png ... N.png (node order); not set = the "
              "topomap the experiment recorded for the trial (its `topomap:` section)")
-      .optional();
+      ;
   s.add_enum("localisation", "visual", {"visual", "odometry"},
              "How the closest node is found: visual = the network's predicted temporal distance to each node of the "
              "window (upstream); odometry = the metric distance from the robot's odometry to the pose each node was "

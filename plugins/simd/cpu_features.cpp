@@ -17,6 +17,4 @@ bool cpu_has_avx2() { return false; }
 bool cpu_has_avx512f() { return false; }
 #endif
 
-int widest_lanes() { return cpu_has_avx512f() ? 8 : cpu_has_avx2() ? 4 : 1; }
-
 }  // namespace saferpath::simd

@@ -9,7 +9,4 @@ bool cpu_has_avx2();
 // AVX-512 Foundation (8 double lanes), with the OS saving its registers. False elsewhere.
 bool cpu_has_avx512f();
 
-// The widest lane count the CPU has: 8, 4 or 1.
-int widest_lanes();
-
 }  // namespace saferpath::simd

@@ -52,6 +52,27 @@ TEST_F(Emergency, TracksFeasibleRefinements) {
   EXPECT_FALSE(d.emergency);
 }
 
+TEST_F(Emergency, ReChecksAFeasibleClaimTheRefinerDidNotVerify) {
+  // Every point scores 0 here. A verified feasible refinement is trusted as is; the same
+  // trajectory with an unchecked claim against delta = -0.05 fails the supervisor's tube check
+  // (0 > -0.05), and passes against delta = 0.05.
+  const UniformScoreField field(0.0);
+  Refinement verified = refinement(true, 0.0);
+  auto trusting = make("emergency_indicator");
+  EXPECT_EQ(step(*trusting, verified, field).action, Decision::Action::kTrack);
+
+  Refinement claimed = refinement(true, 0.0);
+  claimed.unchecked_claim = FeasibilityCheck{-0.05, 0.3, 1};
+  auto strict = make("emergency_indicator");
+  const Decision refused = step(*strict, claimed, field);
+  EXPECT_EQ(refused.action, Decision::Action::kRotate);
+  EXPECT_NE(refused.reason.find("supervisor's tube check"), std::string::npos) << refused.reason;
+
+  claimed.unchecked_claim = FeasibilityCheck{0.05, 0.3, 1};
+  auto passing = make("emergency_indicator");
+  EXPECT_EQ(step(*passing, claimed, field).action, Decision::Action::kTrack);
+}
+
 TEST_F(Emergency, TurnsTowardTheFreerSide) {
   const test::HalfPlaneField right_blocked(0.1, 0.3, 1.0);   // obstacle where y < 0.1
   const test::HalfPlaneField left_blocked(-0.1, 0.3, -1.0);  // obstacle where y > -0.1

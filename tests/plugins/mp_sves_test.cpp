@@ -16,6 +16,7 @@
 #include "objective_parameters.h"
 #include "scaling_objective.h"
 #include "sves_optimizer.h"
+#include "sves_parameters.h"
 
 namespace saferpath {
 namespace {
@@ -117,6 +118,22 @@ TEST_F(MpSves, AlreadyFeasibleGuidanceKeepsWEqualToIdentity) {
   }
 }
 
+TEST_F(MpSves, AnUnverifiedAnswerCarriesTheClaimASupervisorReChecks) {
+  const UniformScoreField free(-1.0);
+  const Trajectory guidance = curving_right();
+  const Refinement checked = run(*make("{plugin: mp_sves, warm_start: false}"), guidance, free);
+  ASSERT_TRUE(checked.feasible);
+  EXPECT_FALSE(checked.unchecked_claim.has_value());  // verified on the dense tube: nothing to re-check
+
+  const Refinement unchecked =
+      run(*make("{plugin: mp_sves, warm_start: false, verify: false, threshold: -0.1, tube_margin: 0.05}"), guidance, free);
+  ASSERT_TRUE(unchecked.feasible);
+  ASSERT_TRUE(unchecked.unchecked_claim.has_value());
+  EXPECT_DOUBLE_EQ(unchecked.unchecked_claim->threshold, -0.1);
+  EXPECT_DOUBLE_EQ(unchecked.unchecked_claim->width, 0.3 + 2 * 0.05);  // robot width + 2 tube_margin
+  EXPECT_EQ(unchecked.unchecked_claim->first_pose, 1u);
+}
+
 TEST_F(MpSves, BlockedEverywhereIsInfeasibleAndLeavesTheGuidance) {
   const UniformScoreField blocked(1.0);
   auto r = make("{plugin: mp_sves}");
@@ -187,7 +204,7 @@ TEST(ScalingObjective, TubePointsEqualTheCoreTubeOfTheScaledTrajectory) {
   std::vector<Point2> p{{0, 0}, {0, 0}, {0.3, 0.1}, {0.6, 0.1}, {0.6, 0.1}, {0.9, -0.4}, {1.2, -0.5}};
   const Trajectory guidance = Trajectory::from_points(p, 0.5, Frame::kRobot);
   const UniformScoreField field(-1.0);
-  refiner::ScalingObjectiveSettings settings;
+  refiner::ScalingObjectiveSettings settings = refiner::scaling_objective_defaults();
   settings.tube.width = 0.4;
   settings.tube.lateral_points = 4;
   settings.tube.interpolation = 2;
@@ -217,10 +234,11 @@ TEST(ScalingObjective, SearchMarginTightensFeasibilityAndPenaltyButNotTheThresho
   // A uniform field at -0.09: feasible for delta = -0.08, not for delta - margin = -0.10.
   const Trajectory guidance = curving_right();
   const UniformScoreField field(-0.09);
-  refiner::ScalingObjectiveSettings settings;
+  refiner::ScalingObjectiveSettings settings = refiner::scaling_objective_defaults();
   settings.tube.width = 0.3;
   settings.safety_weight = 0;
   settings.penalty_weight = 1;
+  settings.search_margin = 0.0;
   refiner::ScalingObjective plain(guidance, field, settings);
   const auto a = plain.evaluate(1.0, 1.0);
   EXPECT_TRUE(a.feasible);
@@ -238,7 +256,7 @@ TEST(ScalingObjective, SearchMarginTightensFeasibilityAndPenaltyButNotTheThresho
 TEST(SvesOptimizer, OfficialSingleGaussianStepByHand) {
   // P = 1, gamma = 0: the official rule. mu = (1, 1), C = 0.04 I, eta = 0.7, three samples with
   // costs 3, 1, 2; adaptive temperature lambda = max(0.02, (3 - 1) / 10) = 0.2.
-  SvesSettings s;
+  SvesSettings s = refiner::sves_defaults();
   s.particles = 1;
   s.kernel_weight = 0.0;
   s.step = 0.7;
@@ -286,7 +304,7 @@ TEST(SvesOptimizer, SoftmaxNeverNaN) {
 }
 
 TEST(SvesOptimizer, HugeAndEqualCostsStayFinite) {
-  SvesSettings s;
+  SvesSettings s = refiner::sves_defaults();
   SvesOptimizer opt(s, 3);
   const auto equal = opt.minimize([](const Eigen::Vector2d&) { return refiner::SvesEvaluation{1e6, false}; }, {1, 1});
   EXPECT_TRUE(equal.best.allFinite());
@@ -298,7 +316,7 @@ TEST(SvesOptimizer, HugeAndEqualCostsStayFinite) {
 }
 
 TEST(SvesOptimizer, CovarianceRepairKeepsItPositiveDefiniteAndBounded) {
-  SvesSettings s;
+  SvesSettings s = refiner::sves_defaults();
   s.min_variance = 1e-4;
   s.max_variance = 0.5;
   SvesOptimizer opt(s, 1);
@@ -316,7 +334,7 @@ TEST(SvesOptimizer, RepulsionPushesMeansApart) {
   // (same seed) with and without repulsion: with it the means end farther apart.
   const auto flat = [](const Eigen::Vector2d&) { return refiner::SvesEvaluation{1.0, true}; };
   const auto mean_distance = [&](double gamma) {
-    SvesSettings s;
+    SvesSettings s = refiner::sves_defaults();
     s.particles = 4;
     s.kernel_weight = gamma;
     s.bandwidth = 0.2;
@@ -374,7 +392,7 @@ TEST(SvesOptimizer, DefaultRepulsionKeepsParticlesSpreadInsideTheBoundsOnAFlatOb
   // A flat objective gives the cost-driven step nothing, so only the repulsion moves the
   // means: they must stay apart, and the push must fade with distance instead of driving them
   // to the bounds.
-  SvesSettings s;
+  SvesSettings s = refiner::sves_defaults();
   s.lower = {0.2, -3.0};  // the refiner's default scale_bounds
   s.upper = {3.0, 3.0};
   const auto flat = [](const Eigen::Vector2d&) { return refiner::SvesEvaluation{1.0, true}; };
@@ -390,7 +408,7 @@ TEST(SvesOptimizer, DefaultRepulsionKeepsParticlesSpreadInsideTheBoundsOnAFlatOb
 TEST(SvesOptimizer, DefaultRepulsionStillConvergesOnAQuadraticBowl) {
   // A bowl with its minimum at (0.8, 0.4) inside the bounds, started at W = I: with the default
   // repulsion every particle's mean ends near the minimum, and the best sample nearer still.
-  SvesSettings s;
+  SvesSettings s = refiner::sves_defaults();
   s.lower = {0.2, -3.0};  // the refiner's default scale_bounds
   s.upper = {3.0, 3.0};
   s.iterations = 20;

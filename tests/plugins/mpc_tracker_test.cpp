@@ -136,6 +136,8 @@ TEST(MpcShooting, HeadingErrorIsWrapped) {
   p.reference = {{0.0, 0.0, -M_PI + 0.05}, {0.0, 0.0, -M_PI + 0.05}};
   p.lower = {-1, -1};
   p.upper = {1, 1};
+  p.weights.q = {20.0, 40.0, 20.0};
+  p.weights.q_terminal = {20.0, 40.0, 20.0};
   p.weights.r = {0, 0};
   p.weights.r_rate = {0, 0};
   p.previous_control = {0, 0};

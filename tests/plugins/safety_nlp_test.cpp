@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "ipopt_parameters.h"
 #include "safety_nlp.h"
 #include "saferpath/score_field.h"
 #include "saferpath/trajectory.h"
@@ -42,7 +43,7 @@ Trajectory guidance() {
 TEST(SafetyNlp, ExactDerivativesMatchCentralFiniteDifferences) {
   const SmoothField field;
   const Trajectory reference = guidance();
-  refiner::SafetyNlpSettings settings;
+  refiner::SafetyNlpSettings settings = refiner::ipopt_defaults();
   settings.tube.width = 0.3;
   settings.tube.lateral_points = 3;
   settings.tube.interpolation = 2;

@@ -13,6 +13,7 @@
 #include "cpu_features.h"
 #include "lanes_math.h"
 #include "lanes_one.h"
+#include "objective_parameters.h"
 #include "saferpath/tube.h"
 #include "scaling_kernels.h"
 #include "scaling_objective.h"
@@ -70,6 +71,7 @@ struct Case {
 
 Case make_case(std::size_t samples) {
   Case c;
+  c.settings = refiner::scaling_objective_defaults();
   const std::vector<Point2> p{{0, 0}, {0, 0}, {0.3, 0.1}, {0.6, 0.1}, {0.6, 0.1}, {0.9, -0.4}, {1.2, -0.5}};
   c.guidance = Trajectory::from_points(p, 0.5, Frame::kRobot);
   c.settings.tube.width = 0.4;

@@ -35,11 +35,10 @@ class SolverRefiners : public ::testing::TestWithParam<std::string> {
     robot_.max_angular_velocity = 2.0;
     return test::make_plugin<Refiner>(*registry_, robot_, yaml, 3, nullptr, time_limits);
   }
-  // GetParam() with its time limit (Ipopt's CPU time, NLopt's wall time) set to `seconds`.
+  // GetParam() with its wall-clock limit per solve (max_solve_time, one name for every solver) set to `seconds`.
   static std::string with_time_limit(const std::string& yaml, const char* seconds) {
     std::string out = yaml;
-    out.insert(out.size() - 1,
-               std::string(yaml.find("plugin: ipopt") != std::string::npos ? ", max_cpu_time: " : ", max_time: ") + seconds);
+    out.insert(out.size() - 1, std::string(", max_solve_time: ") + seconds);
     return out;
   }
 
@@ -172,6 +171,36 @@ TEST_F(ScalingNlpRefiner, FindsTheNearestFeasibleScaling) {
     EXPECT_LE(test::scaling_tracking_cost(guidance, out.parameters[0], out.parameters[1]), best * 1.03)
         << solver << ": " << out.brief_report() << " grid optimum " << best;
   }
+}
+
+TEST_P(SolverRefiners, TheOldTimeLimitNamesAreRenamedToMaxSolveTime) {
+  for (const char* old_name : {"max_time", "max_cpu_time"}) {
+    std::string yaml = GetParam();
+    yaml.insert(yaml.size() - 1, std::string(", ") + old_name + ": 0.5");
+    try {
+      make(yaml);
+      ADD_FAILURE() << yaml << " was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string(old_name) + ": renamed: use 'max_solve_time'"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+TEST_P(SolverRefiners, AnEnforcedWallClockLimitEndsAnIpoptSolveAtItsFirstIteration) {
+  if (GetParam().find("ipopt") == std::string::npos) GTEST_SKIP() << "NLopt's own maxtime (tested by NLopt)";
+  // The deadline (1 ns after the lock is taken) has passed when Ipopt reports iteration 0.
+  const test::HalfPlaneField field(-0.5, 0.5);
+  const Refinement out = make(with_time_limit(GetParam(), "1e-9"))->refine({curving_right(), field, state_});
+  // Every solve (each start) reports the time limit.
+  std::size_t solves = 0, limited = 0;
+  for (std::size_t at = out.message.find("status "); at != std::string::npos; at = out.message.find("status ", at + 1))
+    ++solves;
+  for (std::size_t at = out.message.find("(time limit)"); at != std::string::npos;
+       at = out.message.find("(time limit)", at + 1))
+    ++limited;
+  EXPECT_GT(solves, 0u) << out.message;
+  EXPECT_EQ(limited, solves) << out.message;
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, SolverRefiners,

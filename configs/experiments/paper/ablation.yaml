@@ -29,7 +29,7 @@ methods:
   guidance_mpc: {label: "Guidance + MPC (control)", extends: ../../methods/guidance_mpc.yaml, pipeline: {guidance: *guidance}}
   wo_tsm: {label: "w/o TSM", extends: ../../methods/saferpath_narrow.yaml, pipeline: {guidance: *guidance, mapper: none}}
   wo_mp_sves: {label: "w/o MP-SVES (Ipopt, 50 iterations)", extends: ../../methods/saferpath_narrow.yaml,
-               pipeline: {guidance: *guidance, refiner: {plugin: ipopt, threshold: -0.1, tube_margin: 0.0, max_cpu_time: 0.25, max_iterations: 50,
+               pipeline: {guidance: *guidance, refiner: {plugin: ipopt, threshold: -0.1, tube_margin: 0.0, max_solve_time: 0.25, max_iterations: 50,
                                                      min_forward_from: blind_zone, min_forward_length: 0.25}}}
   wo_mp_sves_slsqp: {label: "w/o MP-SVES (SLSQP on J(W))", extends: ../../methods/saferpath_narrow.yaml,
                pipeline: {guidance: *guidance, refiner: {plugin: scaling_nlp, solver: slsqp, threshold: -0.1, tube_margin: 0.0,

@@ -11,4 +11,4 @@ methods:
   wo_tsm: null
   wo_em: null
   wo_mp_sves_slsqp: null
-  wo_mp_sves: {label: "w/o MP-SVES (Ipopt, 3000 iterations)", pipeline: {refiner: {max_cpu_time: 1000, max_iterations: 3000}}}
+  wo_mp_sves: {label: "w/o MP-SVES (Ipopt, 3000 iterations)", pipeline: {refiner: {max_solve_time: 1000, max_iterations: 3000}}}

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "saferpath/geometry.h"
+#include "saferpath/lens_model.h"
 
 namespace saferpath {
 
@@ -24,6 +25,14 @@ struct GroundProjection {
   // True when the pixel lies inside [-0.5, width-0.5) x [-0.5, height-0.5); with in_front
   // and in_field_of_view this is exactly CameraModel::is_visible().
   bool in_image = false;
+};
+
+// Plain double arithmetic in the shape of the lane operations, for lens_model.h's templates.
+struct ScalarArithmetic {
+  using D = double;
+  static double set(double v) { return v; }
+  static double add(double a, double b) { return a + b; }
+  static double mul(double a, double b) { return a * b; }
 };
 
 // Intrinsics, distortion and mounting of the robot's camera.
@@ -56,6 +65,8 @@ class CameraModel {
   CameraModel(const Intrinsics& intrinsics, const Mount& mount);
 
   const Intrinsics& intrinsics() const { return intrinsics_; }
+  // The intrinsics and distortion as lens_model.h's plain data.
+  const LensCoefficients& lens() const { return lens_; }
   const Mount& mount() const { return mount_; }
   int width() const { return intrinsics_.width; }
   int height() const { return intrinsics_.height; }
@@ -105,6 +116,7 @@ class CameraModel {
 
  private:
   Intrinsics intrinsics_;
+  LensCoefficients lens_;  // intrinsics_ in lens_model.h's form
   Mount mount_;
   // Rows are the camera X, Y, Z axes in robot coordinates.
   std::array<double, 9> rotation_{1, 0, 0, 0, 1, 0, 0, 0, 1};
@@ -125,37 +137,25 @@ class GroundProjector {
   // kOutsideFieldOfView: in front, but beyond the undistorted field of view (the pixel is
   // computed, but distortion makes it unreliable there). The pixel may lie outside the image.
   Result project(Point2 ground, Pixel& pixel) const {
-    const double X = a_[0] * ground.x + a_[1] * ground.y + a_[2];
-    const double Y = a_[3] * ground.x + a_[4] * ground.y + a_[5];
-    const double Z = a_[6] * ground.x + a_[7] * ground.y + a_[8];
+    const double* a = c_.a;
+    const double X = a[0] * ground.x + a[1] * ground.y + a[2];
+    const double Y = a[3] * ground.x + a[4] * ground.y + a[5];
+    const double Z = a[6] * ground.x + a[7] * ground.y + a[8];
     if (!(Z > 1e-6)) return Result::kBehind;  // also NaN
     const double inv = 1.0 / Z;
-    const double xn = X * inv, yn = Y * inv;
-    const double r2 = xn * xn + yn * yn;
-    const double radial = 1.0 + r2 * (k1_ + r2 * (k2_ + r2 * k3_));
-    const double xd = xn * radial + 2.0 * p1_ * xn * yn + p2_ * (r2 + 2.0 * xn * xn);
-    const double yd = yn * radial + p1_ * (r2 + 2.0 * yn * yn) + 2.0 * p2_ * xn * yn;
-    pixel.u = fx_ * xd + cx_;
-    pixel.v = fy_ * yd + cy_;
-    return r2 <= fov_r2_ ? Result::kInFieldOfView : Result::kOutsideFieldOfView;
+    const LensPoint<ScalarArithmetic> p = through_lens(lens_, X * inv, Y * inv);
+    pixel.u = p.u;
+    pixel.v = p.v;
+    return p.r2 <= c_.fov_r2 ? Result::kInFieldOfView : Result::kOutsideFieldOfView;
   }
 
-  // The constants of the map, for vectorised callers (the TSM's batch look-up), which must
-  // evaluate the same expressions in the same order as project() to get its values.
-  struct Coefficients {
-    std::array<double, 9> a;  // rows X, Y, Z as a[3i] x + a[3i+1] y + a[3i+2]
-    double k1, k2, p1, p2, k3, fx, fy, cx, cy, fov_r2;
-  };
-  Coefficients coefficients() const {
-    return {{a_[0], a_[1], a_[2], a_[3], a_[4], a_[5], a_[6], a_[7], a_[8]}, k1_, k2_, p1_, p2_, k3_, fx_, fy_, cx_, cy_,
-            fov_r2_};
-  }
+  // The constants of the map, for vectorised callers (the TSM's batch look-up), which evaluate
+  // the same expressions in the same order as project() (lens_model.h) to get its values.
+  const GroundProjectionCoefficients& coefficients() const { return c_; }
 
  private:
-  double a_[9];  // rows: X, Y, Z as a x + b y + c
-  double k1_, k2_, p1_, p2_, k3_;
-  double fx_, fy_, cx_, cy_;
-  double fov_r2_;
+  GroundProjectionCoefficients c_;
+  LensTerms<ScalarArithmetic> lens_;
 };
 
 }  // namespace saferpath

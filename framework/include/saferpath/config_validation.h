@@ -31,6 +31,14 @@ class ParameterValidator {
                               DiagnosticList& diagnostics) const;
 
  private:
+  // The steps of validate() for one parameter, each true when the value was stored and false
+  // after adding a diagnostic (config_validation.cpp).
+  bool store_default(const ParameterSpec& spec, const ConfigNode* value, const ConfigNode& block,
+                     const std::string& path, DiagnosticList& diagnostics, Parameters::StoredValue& stored) const;
+  bool store_given(const ParameterSpec& spec, const ConfigNode& value, const std::string& path,
+                   DiagnosticList& diagnostics, Parameters::StoredValue& stored) const;
+  static bool store_list(const ParameterSpec& spec, const ConfigNode& value, const std::string& path,
+                         DiagnosticList& diagnostics, Parameters::StoredValue& stored);
   const PluginRegistry* registry_;
 };
 

@@ -133,6 +133,9 @@ class ParameterSchema {
   ParameterSpec& add_doubles(const std::string& name, std::vector<double> default_value, std::string description);
   ParameterSpec& add_strings(const std::string& name, std::vector<std::string> default_value, std::string description);
   ParameterSpec& add_points(const std::string& name, std::vector<Point2> default_value, std::string description);
+  // A parameter without a default that may be left out (Parameters::has() says whether it was
+  // given): numbers, strings, paths and lists; not enums, sections or plugins.
+  ParameterSpec& add_optional(ParamType type, const std::string& name, std::string description);
   // A nested mapping validated against `schema`; absent means all of its defaults.
   ParameterSpec& add_section(const std::string& name, ParameterSchema schema, std::string description);
   // A list of mappings validated against `schema`; absent means an empty list.
@@ -150,7 +153,17 @@ class ParameterSchema {
   // problem. Constructors need not repeat them.
   void add_check(std::function<void(const Parameters&)> check);
 
+  // A key this schema no longer takes because it became `new_name` (a parameter of this
+  // schema): a file that still says `old_name` gets "renamed: use 'new_name'" instead of an
+  // unknown-key error.
+  void add_renamed(const std::string& old_name, const std::string& new_name);
+
+  // Adds every parameter, check and renamed key of `other` (a group of parameters that several
+  // schemas share). Throws std::logic_error when a name is already declared.
+  void append(const ParameterSchema& other);
+
   const std::vector<ParameterSpec>& specs() const { return specs_; }
+  const std::vector<std::pair<std::string, std::string>>& renamed() const { return renamed_; }
   const std::vector<std::function<void(const Parameters&)>>& checks() const { return checks_; }
   const ParameterSpec* find(const std::string& name) const;
   bool empty() const { return specs_.empty(); }
@@ -159,6 +172,7 @@ class ParameterSchema {
   ParameterSpec& add(ParameterSpec spec);
   std::vector<ParameterSpec> specs_;
   std::vector<std::function<void(const Parameters&)>> checks_;
+  std::vector<std::pair<std::string, std::string>> renamed_;  // (old name, new name)
 };
 
 // The validated, typed values of one schema (defaults filled in). Immutable, cheap to copy.

@@ -38,7 +38,11 @@ struct PluginContext {
   TimeLimits time_limits = TimeLimits::kEnforced;  // see TimeLimits; inherited by sub-plugins
 
   // Creates the sub-plugin selected by `block` (a kPlugin parameter of this plugin), named
-  // "<instance>.<child>", with its own derived seed and logger. Throws PluginError.
+  // "<instance>.<child>" (just `child` when `instance` is empty: a root context), with the
+  // seed derive_seed(seed, child) and the logger "<component>.<child>/<plugin>"; the robot,
+  // registry, mission and time limits are this context's. The pipeline creates its five stages
+  // this way from a root context (seed = the run seed, children "pipeline.<stage>"). Throws
+  // PluginError.
   std::unique_ptr<Stage> create_stage(const PluginBlock& block, const std::string& child) const;
 
   template <class T>

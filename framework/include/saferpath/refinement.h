@@ -2,10 +2,12 @@
 // Result of a refiner: the trajectory to execute and how it was obtained.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "saferpath/trajectory.h"
+#include "saferpath/tube.h"
 
 namespace saferpath {
 
@@ -24,6 +26,10 @@ struct Refinement {
   std::int64_t evaluations = 0;   // objective evaluations (score look-ups for samplers)
   std::string status;             // short machine-readable status ("converged", "infeasible")
   std::string message;            // human-readable detail
+  // Set, with feasible = true, when `feasible` is a search's own claim on its sparser constraint
+  // points, not verify_feasibility() of `trajectory` (mp_sves with verify: false): what the
+  // claim is against. Unset otherwise. The emergency indicator verifies such a claim itself.
+  std::optional<FeasibilityCheck> unchecked_claim;
 
   // One line, e.g. "feasible cost=1.23 iterations=10 evaluations=3700 params=[0.91, 1.2]".
   std::string brief_report() const;

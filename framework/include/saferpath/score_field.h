@@ -10,6 +10,11 @@
 
 namespace saferpath {
 
+// The score between free floor and obstacle in every score field (below: free; above: obstacle).
+// Thresholds that mean "an obstacle" use it by name; the refiners' δ (`threshold`) is a
+// parameter because it is a margin chosen per method (docs/configuration.md, "Safety thresholds").
+constexpr double kObstacleBoundary = 0.0;
+
 // Signed traversability score of ground points, expressed in the robot frame at the capture
 // of the frame it was built from. Values in [-1, 1]: negative = free (more negative = farther
 // from obstacles), positive = obstacle, 0 = boundary. Points the field knows nothing about

@@ -49,11 +49,24 @@ struct TubeCheck {
 TubeCheck check_tube(const Trajectory& trajectory, const ScoreField& field, double width, double threshold,
                      double spacing = 0.02, int lateral_points = 5, std::size_t first_pose = 1);
 
+// What a "feasible" claim is checked against: every point of the dense tube of `width` from
+// pose `first_pose` scores <= `threshold` (δ).
+struct FeasibilityCheck {
+  double threshold = 0.0;      // δ, score units
+  double width = 0.3;          // metres, the tube width (the refiner's, usually the robot's width)
+  std::size_t first_pose = 1;  // first pose whose tube is checked
+};
+
+// The one independent check of a feasible claim, used by every refiner before it reports
+// `feasible` and by the emergency indicator for claims no refiner verified: check_tube() at its
+// default spacing (2 cm) and lateral points (5).
+TubeCheck verify_feasibility(const Trajectory& trajectory, const ScoreField& field, const FeasibilityCheck& check);
+
 // The candidate whose check_tube() (with `width`, at the default spacing and lateral points
 // from pose 1) has the lowest maximum score on `field`; ties go to the one with fewer points
 // scoring above `threshold`, then to the lower index. Candidates that are empty or not finite
 // are never chosen. Returns -1 when no candidate can be chosen.
 int safest_trajectory(const std::vector<Trajectory>& candidates, const ScoreField& field, double width,
-                      double threshold = 0.0);
+                      double threshold = kObstacleBoundary);
 
 }  // namespace saferpath

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "cpu_features.h"
+#include "lane_dispatch.h"
 
 namespace saferpath::octomap_memory {
 namespace {
@@ -128,13 +128,18 @@ void OctomapScoreField::score(const Point2* points, std::size_t count, double* s
     for (std::size_t j = 0; j < n; ++j) in_view[j] = flags[j] != 0 ? 1.0 : 0.0;
     const double* xy = &points[i].x;
     double* out = scores + i;  // fused in place: each lane reads its current score before writing
-    std::size_t done = 0;
-#if defined(__x86_64__) || defined(__i386__)
-    if (simd::cpu_has_avx512f()) done = fuse_avx512(look_up_, xy, n, out, in_view, out);
-    if (simd::cpu_has_avx2())
-      done += fuse_avx2(look_up_, xy + 2 * done, n - done, out + done, in_view + done, out + done);
-#endif
-    fuse_portable(look_up_, xy + 2 * done, n - done, out + done, in_view + done, out + done);
+    simd::run_widest_first(
+        n,
+        [&](std::size_t first, std::size_t k) {
+          return fuse_avx512(look_up_, xy + 2 * first, k, out + first, in_view + first, out + first);
+        },
+        [&](std::size_t first, std::size_t k) {
+          return fuse_avx2(look_up_, xy + 2 * first, k, out + first, in_view + first, out + first);
+        },
+        [&](std::size_t first, std::size_t k) {
+          fuse_portable(look_up_, xy + 2 * first, k, out + first, in_view + first, out + first);
+          return k;
+        });
   }
 }
 

@@ -6,10 +6,12 @@
 
 #include <cstddef>
 
+#include "saferpath/lens_model.h"
+
 namespace saferpath::tsm {
 
 // Everything a look-up reads. Plain data (no functions), so that the per-ISA translation units
-// need no other header.
+// need no other header than lens_model.h (plain data and templates).
 struct ScoreLookUp {
   const float* data = nullptr;  // the score image, CV_32FC1
   std::size_t stride = 0;       // floats per row
@@ -21,9 +23,8 @@ struct ScoreLookUp {
   // Near-floor rule (TsmScoreField::near_floor_query): x in [behind, near_x) reads x = near_x.
   bool near_reads = false;
   double near_x = 0.0, behind = 0.0;
-  // GroundProjector::Coefficients, copied.
-  double a[9] = {};
-  double k1 = 0, k2 = 0, k3 = 0, p1 = 0, p2 = 0, fx = 0, fy = 0, cx = 0, cy = 0, fov_r2 = 0;
+  // The camera's ground projection (GroundProjector::coefficients()).
+  GroundProjectionCoefficients projection;
 };
 
 // Scores of `count` ground points given as interleaved (x, y) doubles. The portable version

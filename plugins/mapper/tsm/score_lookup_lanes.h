@@ -12,8 +12,8 @@
 namespace saferpath::tsm {
 namespace {  // NOLINT(google-build-namespaces): one private copy per instruction set, on purpose
 
-// GroundProjector::project() on lanes: pitched pinhole, then radial and tangential distortion
-// (the same IEEE operations in the same order as the scalar version).
+// GroundProjector::project() on lanes: the affine map to camera coordinates, the division by
+// depth, then the lens (lens_model.h, the same template as the scalar version).
 template <class V>
 class LaneProjector {
  public:
@@ -21,30 +21,19 @@ class LaneProjector {
   using M = typename V::M;
 
   explicit LaneProjector(const ScoreLookUp& in)
-      : a0_(V::set(in.a[0])),
-        a1_(V::set(in.a[1])),
-        a2_(V::set(in.a[2])),
-        a3_(V::set(in.a[3])),
-        a4_(V::set(in.a[4])),
-        a5_(V::set(in.a[5])),
-        a6_(V::set(in.a[6])),
-        a7_(V::set(in.a[7])),
-        a8_(V::set(in.a[8])),
-        k1_(V::set(in.k1)),
-        k2_(V::set(in.k2)),
-        k3_(V::set(in.k3)),
-        p1_(V::set(in.p1)),
-        p2_(V::set(in.p2)),
-        fx_(V::set(in.fx)),
-        fy_(V::set(in.fy)),
-        cx_(V::set(in.cx)),
-        cy_(V::set(in.cy)),
-        fov_(V::set(in.fov_r2)),
+      : a0_(V::set(in.projection.a[0])),
+        a1_(V::set(in.projection.a[1])),
+        a2_(V::set(in.projection.a[2])),
+        a3_(V::set(in.projection.a[3])),
+        a4_(V::set(in.projection.a[4])),
+        a5_(V::set(in.projection.a[5])),
+        a6_(V::set(in.projection.a[6])),
+        a7_(V::set(in.projection.a[7])),
+        a8_(V::set(in.projection.a[8])),
+        fov_(V::set(in.projection.fov_r2)),
         one_(V::set(1.0)),
-        two_(V::set(2.0)),
-        two_p1_(V::mul(two_, p1_)),
-        two_p2_(V::mul(two_, p2_)),
-        min_depth_(V::set(1e-6)) {}
+        min_depth_(V::set(1e-6)),
+        lens_(in.projection.lens) {}
 
   // Pixel (pu, pv) of the ground points (x, y); `front`: in front of the camera (Z > 1e-6, NaN
   // false), `in_fov`: inside the undistorted field of view.
@@ -54,21 +43,16 @@ class LaneProjector {
     const D Z = V::add(V::add(V::mul(a6_, x), V::mul(a7_, y)), a8_);
     front = V::gt(Z, min_depth_);
     const D inv = V::div(one_, V::select(front, Z, one_));
-    const D xn = V::mul(X, inv), yn = V::mul(Y, inv);
-    const D r2 = V::add(V::mul(xn, xn), V::mul(yn, yn));
-    const D radial = V::add(one_, V::mul(r2, V::add(k1_, V::mul(r2, V::add(k2_, V::mul(r2, k3_))))));
-    const D xnyn2p1 = V::mul(V::mul(two_p1_, xn), yn);
-    const D xnyn2p2 = V::mul(V::mul(two_p2_, xn), yn);
-    const D xd = V::add(V::add(V::mul(xn, radial), xnyn2p1), V::mul(p2_, V::add(r2, V::mul(V::mul(two_, xn), xn))));
-    const D yd = V::add(V::add(V::mul(yn, radial), V::mul(p1_, V::add(r2, V::mul(V::mul(two_, yn), yn)))), xnyn2p2);
-    pu = V::add(V::mul(fx_, xd), cx_);
-    pv = V::add(V::mul(fy_, yd), cy_);
-    in_fov = V::le(r2, fov_);
+    const LensPoint<V> p = through_lens(lens_, V::mul(X, inv), V::mul(Y, inv));
+    pu = p.u;
+    pv = p.v;
+    in_fov = V::le(p.r2, fov_);
   }
 
  private:
-  D a0_, a1_, a2_, a3_, a4_, a5_, a6_, a7_, a8_, k1_, k2_, k3_, p1_, p2_, fx_, fy_, cx_, cy_, fov_;
-  D one_, two_, two_p1_, two_p2_, min_depth_;
+  D a0_, a1_, a2_, a3_, a4_, a5_, a6_, a7_, a8_, fov_;
+  D one_, min_depth_;
+  LensTerms<V> lens_;
 };
 
 // Scores points [0, count - count % V::kLanes) and returns how many that is.

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "cpu_features.h"
+#include "lane_dispatch.h"
 
 namespace saferpath::tsm {
 
@@ -34,18 +34,7 @@ TsmScoreField::TsmScoreField(cv::Mat score, const CameraModel& camera, const Vie
   L.near_x = near_floor + 1e-6;
   L.near_reads = policy_.below_view_reads_bottom_row && near_floor > 0.0;
   L.behind = -policy_.near_floor_behind;
-  const GroundProjector::Coefficients c = GroundProjector(camera_).coefficients();
-  std::copy(c.a.begin(), c.a.end(), L.a);
-  L.k1 = c.k1;
-  L.k2 = c.k2;
-  L.k3 = c.k3;
-  L.p1 = c.p1;
-  L.p2 = c.p2;
-  L.fx = c.fx;
-  L.fy = c.fy;
-  L.cx = c.cx;
-  L.cy = c.cy;
-  L.fov_r2 = c.fov_r2;
+  L.projection = projector_.coefficients();
 }
 
 Point2 TsmScoreField::near_floor_query(Point2 p) const {
@@ -100,16 +89,20 @@ double TsmScoreField::evaluate(Point2 query, Point2* gradient) const {
 }
 
 void TsmScoreField::score(const Point2* points, std::size_t count, double* scores) const {
-  // The hot path of every refiner, without branches. Same values as evaluate(point, nullptr),
-  // and bit for bit the same whichever instruction set scores a point.
+  // The hot path of every refiner, without branches: bit for bit the same whichever instruction
+  // set scores a point. evaluate() (score_with_gradient()) agrees with it to rounding only: it
+  // projects with X / Z (CameraModel::project_ground_with_jacobian) where this path multiplies
+  // by 1 / Z (GroundProjector), a difference of a few ulp in the pixel (tests allow 1e-8 in the
+  // score).
   static_assert(sizeof(Point2) == 2 * sizeof(double), "Point2 is read as interleaved doubles");
   const double* xy = &points->x;
-  std::size_t done = 0;
-#if defined(__x86_64__) || defined(__i386__)
-  if (simd::cpu_has_avx512f()) done = score_avx512(look_up_, xy, count, scores);
-  if (simd::cpu_has_avx2()) done += score_avx2(look_up_, xy + 2 * done, count - done, scores + done);
-#endif
-  score_portable(look_up_, xy + 2 * done, count - done, scores + done);
+  simd::run_widest_first(
+      count, [&](std::size_t first, std::size_t n) { return score_avx512(look_up_, xy + 2 * first, n, scores + first); },
+      [&](std::size_t first, std::size_t n) { return score_avx2(look_up_, xy + 2 * first, n, scores + first); },
+      [&](std::size_t first, std::size_t n) {
+        score_portable(look_up_, xy + 2 * first, n, scores + first);
+        return n;
+      });
 }
 
 void TsmScoreField::score_with_gradient(const Point2* points, std::size_t count, double* scores,
@@ -129,12 +122,13 @@ void TsmScoreField::observed(const Point2* points, std::size_t count, unsigned c
   for (std::size_t i = 0; i < count; i += kBlock) {
     const std::size_t n = std::min(kBlock, count - i);
     const double* xy = &points[i].x;
-    std::size_t done = 0;
-#if defined(__x86_64__) || defined(__i386__)
-    if (simd::cpu_has_avx512f()) done = observed_avx512(look_up_, xy, n, visible);
-    if (simd::cpu_has_avx2()) done += observed_avx2(look_up_, xy + 2 * done, n - done, visible + done);
-#endif
-    observed_portable(look_up_, xy + 2 * done, n - done, visible + done);
+    simd::run_widest_first(
+        n, [&](std::size_t first, std::size_t k) { return observed_avx512(look_up_, xy + 2 * first, k, visible + first); },
+        [&](std::size_t first, std::size_t k) { return observed_avx2(look_up_, xy + 2 * first, k, visible + first); },
+        [&](std::size_t first, std::size_t k) {
+          observed_portable(look_up_, xy + 2 * first, k, visible + first);
+          return k;
+        });
     for (std::size_t j = 0; j < n; ++j) flags[i + j] = visible[j] != 0.0 ? 1 : 0;
   }
 }

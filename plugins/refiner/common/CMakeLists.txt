@@ -6,10 +6,3 @@ target_link_libraries(saferpath_refiner_common PUBLIC saferpath::core saferpath_
 saferpath_add_lane_sources(saferpath_refiner_common AVX2 scaling_kernels_avx2.cpp AVX512 scaling_kernels_avx512.cpp)
 set_target_properties(saferpath_refiner_common PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-
-# The Ipopt set-up of the Ipopt-based refiners (a library of its own: the others do not link Ipopt).
-add_library(saferpath_refiner_ipopt_common STATIC refiner_ipopt.cpp)
-target_include_directories(saferpath_refiner_ipopt_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saferpath_refiner_ipopt_common PUBLIC saferpath_ipopt PRIVATE saferpath_warnings)
-set_target_properties(saferpath_refiner_ipopt_common PROPERTIES
-  POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

@@ -1,5 +1,7 @@
 #include "objective_parameters.h"
 
+#include "saferpath/config_validation.h"
+
 namespace saferpath::refiner {
 
 void add_tube_parameters(ParameterSchema& s) {
@@ -24,31 +26,33 @@ TubeSpec tube_spec(const Parameters& p, const RobotDescription& robot) {
   return t;
 }
 
-void add_scaling_objective_parameters(ParameterSchema& s) {
-  s.add_double("threshold", -0.08, "Safety threshold delta: feasible when every tube point scores <= delta").range(-1.0, 1.0);
-  s.add_double("search_margin", 0.02,
-               "The search demands every tube point <= delta - margin, so that its answers (on the "
-               "sparser search tube) survive the dense independent check against delta (official: 0)")
-      .range(0.0, 1.0);
-  s.add_doubles("tracking_weights", {100.0, 100.0, 50.0}, "Q = diag(q_x, q_y, q_theta) of the tracking term")
-      .length(3, 3)
-      .at_least(0);
-  s.add_double("safety_weight", 50.0, "lambda_s: weight of the summed tube scores").at_least(0);
-  s.add_double("regularization_weight", 0.0, "lambda_r: weight of ||W - I||^2").at_least(0);
-  s.add_double("smoothness_weight", 0.0, "Weight of the summed squared segment lengths (official: 5)").at_least(0);
-  s.add_double("penalty_weight", 100.0, "Weight of the summed constraint violations max(0, S - delta)").at_least(0);
-  s.add_doubles("scale_bounds", {0.2, 3.0, -3.0, 3.0},
-                "Box bounds [w_x min, w_x max, w_y min, w_y max]; w_x >= 0.2 keeps a 'feasible' answer from being a "
-                "trajectory shrunk to a standstill, which would never trigger the emergency indicator")
-      .length(4, 4);
-  s.add_check([](const Parameters& p) {
-    const std::vector<double>& b = p.get_doubles("scale_bounds");
-    if (!(b[0] < b[1]) || !(b[2] < b[3])) p.fail("scale_bounds", "each minimum must be below its maximum");
-    if (!(b[0] <= 1.0 && 1.0 <= b[1] && b[2] <= 1.0 && 1.0 <= b[3]))
-      p.fail("scale_bounds", "must contain W = I (the guidance itself)");
-  });
-  add_forward_reach_parameters(s);
-  add_tube_parameters(s);
+const BoundParameters<ScalingObjectiveSettings>& scaling_objective_parameters() {
+  using S = ScalingObjectiveSettings;
+  static const BoundParameters<S> bound = [] {
+    BoundParameters<S> b;
+    bind_safety_terms(b, "search");
+    b.bind("regularization_weight", &S::regularization_weight, 0.0, "lambda_r: weight of ||W - I||^2").at_least(0);
+    b.bind("smoothness_weight", &S::smoothness_weight, 0.0,
+           "Weight of the summed squared segment lengths (official: 5)")
+        .at_least(0);
+    b.bind("penalty_weight", &S::penalty_weight, 100.0, "Weight of the summed constraint violations max(0, S - delta)")
+        .at_least(0);
+    ParameterSchema& s = b.schema();
+    s.add_doubles("scale_bounds", {0.2, 3.0, -3.0, 3.0},
+                  "Box bounds [w_x min, w_x max, w_y min, w_y max]; w_x >= 0.2 keeps a 'feasible' answer from being a "
+                  "trajectory shrunk to a standstill, which would never trigger the emergency indicator")
+        .length(4, 4);
+    s.add_check([](const Parameters& p) {
+      const std::vector<double>& v = p.get_doubles("scale_bounds");
+      if (!(v[0] < v[1]) || !(v[2] < v[3])) p.fail("scale_bounds", "each minimum must be below its maximum");
+      if (!(v[0] <= 1.0 && 1.0 <= v[1] && v[2] <= 1.0 && 1.0 <= v[3]))
+        p.fail("scale_bounds", "must contain W = I (the guidance itself)");
+    });
+    add_forward_reach_parameters(s);
+    add_tube_parameters(s);
+    return b;
+  }();
+  return bound;
 }
 
 void add_field_smoothing_parameter(ParameterSchema& s) {
@@ -77,20 +81,16 @@ double minimum_forward_length(const Parameters& p, const RobotDescription& robot
 }
 
 ScalingObjectiveSettings scaling_objective_settings(const Parameters& p, const RobotDescription& robot) {
-  ScalingObjectiveSettings s;
-  const std::vector<double>& q = p.get_doubles("tracking_weights");
-  s.q_x = q[0];
-  s.q_y = q[1];
-  s.q_theta = q[2];
-  s.safety_weight = p.get_double("safety_weight");
-  s.regularization_weight = p.get_double("regularization_weight");
-  s.smoothness_weight = p.get_double("smoothness_weight");
-  s.penalty_weight = p.get_double("penalty_weight");
-  s.threshold = p.get_double("threshold");
-  s.search_margin = p.get_double("search_margin");
+  ScalingObjectiveSettings s = scaling_objective_parameters().read(p);
   s.min_forward_length = minimum_forward_length(p, robot);
   s.tube = tube_spec(p, robot);
   return s;
+}
+
+ScalingObjectiveSettings scaling_objective_defaults(const RobotDescription& robot) {
+  const Parameters defaults =
+      ParameterValidator(nullptr).validate_or_throw(ConfigNode::map({}), scaling_objective_parameters().schema());
+  return scaling_objective_settings(defaults, robot);
 }
 
 }  // namespace saferpath::refiner

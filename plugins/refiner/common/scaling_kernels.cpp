@@ -1,11 +1,13 @@
 #include "scaling_kernels.h"
 
+#include "lane_dispatch.h"
 #include "lanes_one.h"
 #include "scaling_lanes.h"
 
 namespace saferpath::refiner {
 
-std::size_t scaling_scratch_size(std::size_t poses) { return 6 * poses * 8; }  // 6 arrays of up to 8 lanes
+// 6 arrays of one value per pose and lane, for the widest version.
+std::size_t scaling_scratch_size(std::size_t poses) { return 6 * poses * simd::kMaxLanes; }
 
 std::size_t scaling_geometry_portable(const ScalingShape& shape, const double* w, std::size_t count,
                                       double* scratch, double* points, double* tracking, double* smooth) {

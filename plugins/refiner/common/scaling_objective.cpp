@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
-#include "cpu_features.h"
+#include "lane_dispatch.h"
 
 namespace saferpath::refiner {
 
@@ -84,39 +85,48 @@ void ScalingObjective::evaluate(const double* w, std::size_t count, ScalingEvalu
   unsigned char* const feasible = at_least(ws_.feasible, count);
   last_count_ = count;
   double* const xy = P * count == 0 ? nullptr : &points->x;
-  // How many samples each version takes: the same split for the geometry and the finish.
-  std::size_t wide = 0, narrow = 0;
-#if defined(__x86_64__) || defined(__i386__)
-  const int lanes = simd::widest_lanes();
-  wide = lanes == 8 ? count - count % 8 : 0;
-  narrow = lanes >= 4 ? (count - wide) - (count - wide) % 4 : 0;
-#endif
-  const std::size_t rest = wide + narrow;
-  last_wide_ = wide;
-  last_narrow_ = narrow;
+  // Which version takes which samples: decided once (simd::run_widest_first) by the geometry
+  // pass, and kept by the finish pass, whose inputs are in that pass's layout. (The vector
+  // versions are named only inside lambdas that run_* calls on x86-64 alone.)
+  const auto finish_avx512 = [&](std::size_t first, std::size_t n) {
+    return scaling_finish_avx512(shape_, w + 2 * first, n, scores + first * P, tracking + first, smooth + first,
+                                 cost + first, max_score + first, feasible + first);
+  };
+  const auto finish_avx2 = [&](std::size_t first, std::size_t n) {
+    return scaling_finish_avx2(shape_, w + 2 * first, n, scores + first * P, tracking + first, smooth + first,
+                               cost + first, max_score + first, feasible + first);
+  };
+  const auto finish_portable = [&](std::size_t first, std::size_t n) {
+    return scaling_finish_portable(shape_, w + 2 * first, n, scores + first * P, tracking + first, smooth + first,
+                                   cost + first, max_score + first, feasible + first);
+  };
+  std::optional<simd::LaneSplit> split;
   if (shape_.poses == 0) {
     std::fill(tracking, tracking + count, 0.0);
     std::fill(smooth, smooth + count, 0.0);
   } else {
     double* const scratch = ws_.scratch.data();
-#if defined(__x86_64__) || defined(__i386__)
-    if (wide > 0) scaling_geometry_avx512(shape_, w, wide, scratch, xy, tracking, smooth);
-    if (narrow > 0)
-      scaling_geometry_avx2(shape_, w + 2 * wide, narrow, scratch, xy + 2 * wide * P, tracking + wide, smooth + wide);
-#endif
-    scaling_geometry_portable(shape_, w + 2 * rest, count - rest, scratch, xy + 2 * rest * P, tracking + rest,
-                              smooth + rest);
+    split = simd::run_widest_first(
+        count,
+        [&](std::size_t first, std::size_t n) {
+          return scaling_geometry_avx512(shape_, w + 2 * first, n, scratch, xy + 2 * first * P, tracking + first,
+                                         smooth + first);
+        },
+        [&](std::size_t first, std::size_t n) {
+          return scaling_geometry_avx2(shape_, w + 2 * first, n, scratch, xy + 2 * first * P, tracking + first,
+                                       smooth + first);
+        },
+        [&](std::size_t first, std::size_t n) {
+          return scaling_geometry_portable(shape_, w + 2 * first, n, scratch, xy + 2 * first * P, tracking + first,
+                                           smooth + first);
+        });
   }
   field_.score(points, P * count, scores);
   lookups_ += static_cast<std::int64_t>(P * count);
-#if defined(__x86_64__) || defined(__i386__)
-  if (wide > 0) scaling_finish_avx512(shape_, w, wide, scores, tracking, smooth, cost, max_score, feasible);
-  if (narrow > 0)
-    scaling_finish_avx2(shape_, w + 2 * wide, narrow, scores + wide * P, tracking + wide, smooth + wide, cost + wide,
-                        max_score + wide, feasible + wide);
-#endif
-  scaling_finish_portable(shape_, w + 2 * rest, count - rest, scores + rest * P, tracking + rest, smooth + rest,
-                          cost + rest, max_score + rest, feasible + rest);
+  if (split) simd::run_split(*split, count, finish_avx512, finish_avx2, finish_portable);
+  else split = simd::run_widest_first(count, finish_avx512, finish_avx2, finish_portable);
+  last_wide_ = split->wide;
+  last_narrow_ = split->narrow;
   for (std::size_t i = 0; i < count; ++i) out[i] = {cost[i], feasible[i] != 0 && w[2 * i] >= min_w_x_, max_score[i]};
 }
 

@@ -25,18 +25,21 @@
 
 namespace saferpath::refiner {
 
+// What the objective computes with. No defaults here: the schema's are the only ones
+// (objective_parameters.h: scaling_objective_parameters(); scaling_objective_defaults() gives
+// them); a value-initialised struct is all zeros.
 struct ScalingObjectiveSettings {
-  double q_x = 100.0, q_y = 100.0, q_theta = 50.0;  // tracking weights
-  double safety_weight = 50.0;                      // λ_s
-  double regularization_weight = 0.0;               // λ_r
-  double smoothness_weight = 0.0;
-  double penalty_weight = 100.0;
-  double threshold = -0.08;                         // δ (what the independent check demands)
-  double search_margin = 0.0;                       // the search demands S <= δ - margin
+  double q_x{}, q_y{}, q_theta{};  // tracking weights
+  double safety_weight{};          // λ_s
+  double regularization_weight{};  // λ_r
+  double smoothness_weight{};
+  double penalty_weight{};
+  double threshold{};              // δ (what the independent check demands)
+  double search_margin{};          // the search demands S <= δ - margin
   // Feasible also demands that the scaled trajectory reach this far forward (robot frame, m):
   // w_x * max_k x_k >= min(min_forward_length, max_k x_k) — a refinement may not shrink below
   // it, or below the guidance's own reach when that is shorter. 0 = no such demand.
-  double min_forward_length = 0.0;
+  double min_forward_length{};
   TubeSpec tube;
 };
 

@@ -16,7 +16,7 @@ VerifiedScaling first_verified(const ScalingObjective& objective, const std::vec
   for (const ScalingChoice& c : candidates) {
     Trajectory candidate = objective.trajectory(c.w_x, c.w_y);
     if (verify) {
-      const TubeCheck check = check_tube(candidate, field, s.tube.width, s.threshold, 0.02, 5, s.tube.first_pose);
+      const TubeCheck check = verify_feasibility(candidate, field, FeasibilityCheck{s.threshold, s.tube.width, s.tube.first_pose});
       out.checked_points += static_cast<std::int64_t>(check.points);
       if (!check.safe) {
         ++out.rejected;

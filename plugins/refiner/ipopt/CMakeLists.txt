@@ -1,2 +1,2 @@
-saferpath_add_plugin(saferpath_refiner_ipopt SOURCES ipopt_refiner.cpp safety_nlp.cpp control_rollout.cpp
-  LINK saferpath_refiner_common saferpath_refiner_ipopt_common saferpath_ipopt)
+saferpath_add_plugin(saferpath_refiner_ipopt SOURCES ipopt_refiner.cpp ipopt_parameters.cpp safety_nlp.cpp control_rollout.cpp
+  LINK saferpath_refiner_common saferpath_ipopt_common)

@@ -1,82 +1,43 @@
 // `ipopt` refiner: the conventional-solver baseline of the paper's ablation — the safety
 // constraints inside a control-horizon NLP solved with Ipopt (see safety_nlp.h). Its output is
 // feasible only if Ipopt converged and an independent dense tube check passes.
-#include <coin/IpIpoptApplication.hpp>
-#include <coin/IpSolveStatistics.hpp>
 
 #include <cmath>
-#include <mutex>
 #include <optional>
 #include <sstream>
 
 #include "objective_parameters.h"
-#include "refiner_ipopt.h"
+#include "ipopt_parameters.h"
+#include "quiet_ipopt.h"
 #include "safety_nlp.h"
 #include "smoothed_score_field.h"
-#include "saferpath/ipopt_lock.h"
 #include "saferpath/plugin.h"
 #include "saferpath/refiner.h"
+#include "saferpath/solve_time_limit.h"
 
 namespace saferpath::refiner {
 namespace {
 
 class IpoptRefiner final : public Refiner {
  public:
-  static ParameterSchema schema() {
-    ParameterSchema s;
-    s.add_double("threshold", -0.08, "Safety threshold delta: S(p) <= delta at every tube point").range(-1.0, 1.0);
-    s.add_doubles("tracking_weights", {100.0, 100.0, 50.0}, "Q = diag(q_x, q_y, q_theta)").length(3, 3).at_least(0);
-    s.add_double("safety_weight", 50.0, "lambda_s: weight of the summed tube scores").at_least(0);
-    s.add_double("control_weight", 0.01, "Weight of |u|^2 (keeps the problem well posed)").at_least(0);
-    s.add_int("max_iterations", 100, "Ipopt iteration limit per frame").range(1, 100000);
-    s.add_double("max_cpu_time", 1.0, "Ipopt CPU-time limit per frame (when it binds, the answer depends on the machine's speed; ignored where the run's TimeLimits are budgets only)").unit("s").greater_than(0);
-    s.add_double("tolerance", 1e-4, "Ipopt convergence tolerance").greater_than(0);
-    s.add_bool("warm_start", true, "Start from the previous solution shifted by one step");
-    s.add_enum("start", "both", {"guidance", "stop", "both"},
-               "Cold start (no warm start): the controls that reproduce the guidance, standing still (v = 0: "
-               "feasible whenever the robot's own floor is), or the guidance first and standing still if that "
-               "finds no verified answer");
-    s.add_double("search_margin", 0.02,
-                 "The NLP demands every tube point <= delta - margin; its answers must pass the dense check "
-                 "against delta (as mp_sves)")
-        .range(0.0, 1.0);
-    s.add_int("verify_candidates", 8,
-              "Besides Ipopt's final point, the best evaluated points that met every constraint are kept; the "
-              "first (final point, then by cost) that passes the independent tube check is the answer (0 = the "
-              "final point only, when it converged or stopped at a limit meeting every constraint)")
-        .range(0, 1000);
-    add_forward_reach_parameters(s);  // as mp_sves: here a constraint on the last state
-    add_field_smoothing_parameter(s);
-    add_tube_parameters(s);
-    return s;
-  }
+  static ParameterSchema schema() { return ipopt_parameters().schema(); }
 
   IpoptRefiner(const Parameters& p, const PluginContext& context)
-      : robot_(*context.robot), logger_(context.logger) {
-    const std::vector<double>& q = p.get_doubles("tracking_weights");
-    settings_.q_x = q[0];
-    settings_.q_y = q[1];
-    settings_.q_theta = q[2];
-    settings_.safety_weight = p.get_double("safety_weight");
-    settings_.control_weight = p.get_double("control_weight");
-    settings_.threshold = p.get_double("threshold");
-    settings_.search_margin = p.get_double("search_margin");
-    settings_.keep_feasible = static_cast<int>(p.get_int("verify_candidates"));
+      : robot_(*context.robot), logger_(context.logger), settings_(safety_nlp_settings(p, *context.robot)) {
     smoothing_ = p.get_double("field_smoothing");
     min_forward_ = minimum_forward_length(p, robot_);
     const std::string& start = p.get_enum("start");
     start_guidance_ = start != "stop";
     start_stop_ = start != "guidance";
-    settings_.tube = tube_spec(p, robot_);
-    settings_.v_min = robot_.min_linear_velocity;
-    settings_.v_max = robot_.max_linear_velocity;
-    settings_.w_max = robot_.max_angular_velocity;
     warm_start_ = p.get_bool("warm_start");
-    app_ = make_refiner_ipopt(static_cast<int>(p.get_int("max_iterations")), p.get_double("tolerance"),
-                              context.time_limits == TimeLimits::kEnforced ? p.get_double("max_cpu_time") : 0.0);
-    Ipopt::OptionsList& o = *app_->Options();
-    o.SetNumericValue("acceptable_tol", 1e-2);  // the score field is only piecewise smooth
-    o.SetIntegerValue("acceptable_iter", 10);
+    ipopt::Setup setup;
+    setup.max_iterations = static_cast<int>(p.get_int("max_iterations"));
+    setup.tolerance = p.get_double("tolerance");
+    setup.max_solve_time = solve_time_limit(p, context.time_limits);
+    setup.adaptive_barrier = true;
+    setup.acceptable_tolerance = 1e-2;  // the score field is only piecewise smooth
+    setup.acceptable_iterations = 10;
+    app_.emplace(setup);
   }
 
   void reset() override { previous_.clear(); }
@@ -129,23 +90,18 @@ class IpoptRefiner final : public Refiner {
     if (smoothing_ > 0) smoothed.emplace(request.field, smoothing_);
     const ScoreField& seen = smoothed ? static_cast<const ScoreField&>(*smoothed) : request.field;
     Ipopt::SmartPtr<SafetyNlp> nlp = new SafetyNlp(guidance, seen, settings, start);
-    Ipopt::ApplicationReturnStatus status;
-    {
-      const std::lock_guard<std::mutex> lock(ipopt_mutex());  // MUMPS is not thread-safe
-      status = app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
-    }
+    const ipopt::SolveResult solved_by = app_->solve(*nlp);
     out.evaluations += nlp->lookups();
-    if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app_->Statistics(); Ipopt::IsValid(stats)) {
-      out.iterations += stats->IterationCount();
-      out.cost = stats->FinalObjective();
-    }
-    const bool converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+    out.iterations += solved_by.iterations;
+    if (solved_by.has_statistics) out.cost = solved_by.final_objective;
+    const bool converged = solved_by.converged();
     if (!out.message.empty()) out.message += "; ";
-    out.message += "ipopt status " + std::to_string(static_cast<int>(status));
+    out.message += "ipopt status " + std::to_string(static_cast<int>(solved_by.status));
+    if (solved_by.time_limit) out.message += " (time limit)";
     // Candidates in order: the final point when it converged (a limit's last iterate only if it
     // met every tube constraint), then the kept points.
     std::vector<std::vector<double>> candidates;
-    const bool limited = status == Ipopt::Maximum_Iterations_Exceeded || status == Ipopt::Maximum_CpuTime_Exceeded;
+    const bool limited = solved_by.limit_reached();
     const bool final_usable =
         converged || (limited && nlp->max_constraint() <= settings.threshold - settings.search_margin);
     if (final_usable && nlp->solution().size() == 2 * horizon) candidates.push_back(nlp->solution());
@@ -158,8 +114,8 @@ class IpoptRefiner final : public Refiner {
         ++rejected;
         continue;
       }
-      const TubeCheck check = check_tube(solved, request.field, settings.tube.width, settings.threshold, 0.02, 5,
-                                         settings.tube.first_pose);
+      const TubeCheck check = verify_feasibility(
+          solved, request.field, FeasibilityCheck{settings.threshold, settings.tube.width, settings.tube.first_pose});
       out.evaluations += static_cast<std::int64_t>(check.points);
       if (!check.safe) {
         ++rejected;
@@ -233,7 +189,7 @@ class IpoptRefiner final : public Refiner {
   double smoothing_ = 0.0;
   bool start_guidance_ = true, start_stop_ = true;
   bool warm_start_ = true;
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  std::optional<ipopt::Application> app_;
   std::vector<double> previous_;
 };
 

@@ -149,9 +149,9 @@ bool SafetyNlp::eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt
   if (std::isfinite(cost) && meets_constraints()) {  // keep the best few for verification
     const auto at = std::lower_bound(candidates_.begin(), candidates_.end(), cost,
                                      [](const SafetyNlpCandidate& c, double value) { return c.cost < value; });
-    if (at - candidates_.begin() < settings_.keep_feasible)
+    if (at - candidates_.begin() < settings_.verify_candidates)
       candidates_.insert(at, {cost, std::vector<double>(x, x + n)});
-    if (static_cast<int>(candidates_.size()) > settings_.keep_feasible) candidates_.pop_back();
+    if (static_cast<int>(candidates_.size()) > settings_.verify_candidates) candidates_.pop_back();
   }
   return std::isfinite(cost);
 }

@@ -12,7 +12,7 @@
 // with exact first derivatives (the field's score_with_gradient: exact for bilinear
 // interpolation) and Ipopt's limited-memory Hessian.
 
-#include <coin/IpTNLP.hpp>
+#include "quiet_ipopt.h"
 
 #include <vector>
 
@@ -23,16 +23,18 @@
 
 namespace saferpath::refiner {
 
+// The NLP's settings. No defaults here: the ipopt refiner's schema holds them
+// (ipopt_parameters.h; ipopt_defaults() gives them); a value-initialised struct is all zeros.
 struct SafetyNlpSettings {
-  double q_x = 100.0, q_y = 100.0, q_theta = 50.0;
-  double safety_weight = 50.0;
-  double control_weight = 0.01;
-  double threshold = -0.08;     // δ: what the independent check demands
-  double search_margin = 0.0;   // the NLP's constraints demand S(p) <= δ - margin
-  double min_forward = 0.0;     // > 0: one more constraint, the last state's x >= min_forward (robot frame)
+  double q_x{}, q_y{}, q_theta{};
+  double safety_weight{};
+  double control_weight{};
+  double threshold{};           // δ: what the independent check demands
+  double search_margin{};       // the NLP's constraints demand S(p) <= δ - margin
+  double min_forward{};         // > 0: one more constraint, the last state's x >= min_forward (robot frame)
   TubeSpec tube;
-  double v_min = 0.0, v_max = 0.3, w_max = 1.0;
-  int keep_feasible = 8;        // best evaluated points that met every constraint, kept for verification
+  double v_min{}, v_max{}, w_max{};  // the robot's limits
+  int verify_candidates{};      // best evaluated points that met every constraint, kept for verification
 };
 
 // A point the solver evaluated that met every constraint of the NLP.
@@ -41,7 +43,7 @@ struct SafetyNlpCandidate {
   std::vector<double> controls;
 };
 
-class SafetyNlp : public Ipopt::TNLP {
+class SafetyNlp : public ipopt::TimedTnlp {
  public:
   // `reference` poses 1..K are the targets of states 1..K; state 0 is `start`.
   SafetyNlp(const Trajectory& reference, const ScoreField& field, const SafetyNlpSettings& settings,
@@ -52,7 +54,7 @@ class SafetyNlp : public Ipopt::TNLP {
   double max_constraint() const { return max_constraint_; }
   std::size_t constraints() const { return stations_.size() + (settings_.min_forward > 0 ? 1 : 0); }
   // The lowest-cost points evaluated during the solve that met every constraint (tube scores
-  // <= δ - margin and the forward reach), best first, at most keep_feasible.
+  // <= δ - margin and the forward reach), best first, at most verify_candidates.
   const std::vector<SafetyNlpCandidate>& feasible_candidates() const { return candidates_; }
   long lookups() const { return lookups_; }
 

@@ -33,7 +33,7 @@ std::vector<double> SvesOptimizer::softmax_weights(const std::vector<double>& co
 }
 
 double SvesOptimizer::temperature_for(const std::vector<double>& costs) const {
-  if (!settings_.adaptive_temperature) return settings_.temperature;
+  if (!settings_.adaptive_temperature) return settings_.temperature_value;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (double c : costs) {
     if (!std::isfinite(c)) continue;
@@ -129,8 +129,8 @@ SvesResult SvesOptimizer::minimize_batch(const BatchObjective& objective, const 
     best_cost = std::min(best_cost, e.cost);
     const auto at = std::lower_bound(kept.begin(), kept.end(), e.cost,
                                      [](const SvesCandidate& c, double cost) { return c.cost < cost; });
-    if (static_cast<int>(at - kept.begin()) < s.keep_feasible) kept.insert(at, {w, e.cost});
-    if (static_cast<int>(kept.size()) > s.keep_feasible) kept.pop_back();
+    if (static_cast<int>(at - kept.begin()) < s.verify_candidates) kept.insert(at, {w, e.cost});
+    if (static_cast<int>(kept.size()) > s.verify_candidates) kept.pop_back();
   };
 
   std::vector<Eigen::Vector2d> batch(P * m);

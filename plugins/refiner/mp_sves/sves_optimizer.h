@@ -27,26 +27,29 @@
 
 namespace saferpath::refiner {
 
+// The search's settings. No defaults here: the mp_sves schema's are the only ones
+// (sves_parameters.h: sves_parameters(); sves_defaults() gives them); a value-initialised
+// struct is all zeros and false.
 struct SvesSettings {
-  int particles = 4;                 // P >= 1
-  int samples = 32;                  // m >= 2 per particle per iteration
-  int iterations = 10;               // N >= 1
-  double step = 0.7;                 // eta
-  double kernel_weight = 0.2;        // gamma (0 = independent particles)
-  double bandwidth = 0.0;            // sigma; 0 = median heuristic
-  bool adaptive_temperature = true;  // lambda = max(min_temperature, range(J) / temperature_divisor)
-  double temperature = 1.0;          // fixed lambda when not adaptive
-  double min_temperature = 0.02;
-  double temperature_divisor = 10.0;
-  double initial_std = 0.2;          // initial sigma of every particle, per axis
-  double initial_spread = 0.3;       // distance of particles 1..P-1 from the initial mean
-  double min_variance = 1e-6;
-  double max_variance = 1.0;
-  Eigen::Vector2d lower{0.0, -3.0};  // box bounds of the decision variable
-  Eigen::Vector2d upper{3.0, 3.0};
-  bool best_over_all_iterations = true;  // false: only the last iteration's samples (official)
-  bool evaluate_means = true;        // also evaluate each particle's initial mean as a candidate
-  int keep_feasible = 8;             // best feasible candidates kept, best first
+  int particles{};                   // P >= 1
+  int samples{};                     // m >= 2 per particle per iteration
+  int iterations{};                  // N >= 1
+  double step{};                     // eta
+  double kernel_weight{};            // gamma (0 = independent particles)
+  double bandwidth{};                // sigma; 0 = median heuristic
+  bool adaptive_temperature{};       // lambda = max(min_temperature, range(J) / temperature_divisor)
+  double temperature_value{};        // fixed lambda when not adaptive
+  double min_temperature{};
+  double temperature_divisor{};
+  double initial_std{};              // initial sigma of every particle, per axis
+  double initial_spread{};           // distance of particles 1..P-1 from the initial mean
+  double min_variance{};
+  double max_variance{};
+  Eigen::Vector2d lower{0.0, 0.0};   // box bounds of the decision variable (scale_bounds)
+  Eigen::Vector2d upper{0.0, 0.0};
+  bool best_over_all_iterations{};   // false: only the last iteration's samples (official)
+  bool evaluate_means{};             // also evaluate each particle's initial mean as a candidate
+  int verify_candidates{};           // best feasible candidates kept, best first
 };
 
 // What the objective says about one candidate.

@@ -16,6 +16,7 @@
 #include "objective_parameters.h"
 #include "saferpath/plugin.h"
 #include "saferpath/refiner.h"
+#include "saferpath/solve_time_limit.h"
 #include "saferpath/tube.h"
 #include "scaling_objective.h"
 #include "scaling_verification.h"
@@ -60,12 +61,12 @@ class NloptRefiner final : public Refiner {
     ParameterSchema s;
     s.add_enum("algorithm", "cobyla", {"cobyla", "isres", "direct_l", "sbplx"}, "NLopt algorithm");
     s.add_int("max_evaluations", 1000, "Objective evaluations per frame").range(1, 1000000);
-    s.add_double("max_time", 0.05, "Wall-time limit per frame (0 = none; when it binds, the answer depends on the machine's speed and load; ignored where the run's TimeLimits are budgets only)").unit("s").at_least(0);
+    add_solve_time_parameter(s, 0.05);
     s.add_double("xtol_rel", 1e-4, "Relative tolerance on W").greater_than(0);
     s.add_double("initial_step", 0.2, "Initial step of the local algorithms").greater_than(0);
     s.add_bool("warm_start", true, "Start from the previous frame's solution");
     s.add_bool("verify", true, "Accept a solution only if an independent dense tube check passes");
-    add_scaling_objective_parameters(s);
+    s.append(scaling_objective_parameters().schema());
     return s;
   }
 
@@ -73,7 +74,7 @@ class NloptRefiner final : public Refiner {
       : objective_(scaling_objective_settings(p, *context.robot)),
         algorithm_(p.get_enum("algorithm")),
         max_evaluations_(static_cast<int>(p.get_int("max_evaluations"))),
-        max_time_(context.time_limits == TimeLimits::kEnforced ? p.get_double("max_time") : 0.0),
+        max_time_(solve_time_limit(p, context.time_limits)),
         xtol_(p.get_double("xtol_rel")),
         step_(p.get_double("initial_step")),
         bounds_(p.get_doubles("scale_bounds")),

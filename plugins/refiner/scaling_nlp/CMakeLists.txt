@@ -1,2 +1,2 @@
 saferpath_add_plugin(saferpath_refiner_scaling_nlp SOURCES scaling_nlp_refiner.cpp scaling_problem.cpp scaling_tnlp.cpp
-  LINK saferpath_refiner_common saferpath_refiner_ipopt_common saferpath_ipopt saferpath_nlopt)
+  LINK saferpath_refiner_common saferpath_ipopt_common saferpath_nlopt)

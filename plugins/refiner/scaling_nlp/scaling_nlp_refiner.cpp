@@ -5,21 +5,17 @@
 // warm start or W = I, and P − 1 points on a circle of radius start_spread around it). The
 // direct "evolution strategy versus gradient NLP" comparison; derivatives by central finite
 // differences (scaling_problem.h).
-#include <coin/IpIpoptApplication.hpp>
-#include <coin/IpSolveStatistics.hpp>
-
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <optional>
 
 #include <nlopt.hpp>
 
 #include "objective_parameters.h"
-#include "refiner_ipopt.h"
-#include "saferpath/ipopt_lock.h"
+#include "quiet_ipopt.h"
 #include "saferpath/plugin.h"
 #include "saferpath/refiner.h"
+#include "saferpath/solve_time_limit.h"
 #include "saferpath/tube.h"
 #include "scaling_objective.h"
 #include "scaling_problem.h"
@@ -57,10 +53,7 @@ class ScalingNlpRefiner final : public Refiner {
     s.add_double("start_spread", 0.3, "Radius of the circle of the other starting points (MP-SVES initial_spread)")
         .greater_than(0);
     s.add_int("max_iterations", 50, "Iterations (Ipopt) or evaluations (SLSQP) per start").range(1, 100000);
-    s.add_double("max_time", 0.25, "Time limit per start (Ipopt CPU time, SLSQP wall time; ignored where the run's "
-                                    "TimeLimits are budgets only)")
-        .unit("s")
-        .greater_than(0);
+    add_solve_time_parameter(s, 0.25);  // per start
     s.add_double("tolerance", 1e-4, "Convergence tolerance").greater_than(0);
     s.add_double("difference_step", 1e-4, "Finite-difference step h of the derivatives (in W)").greater_than(0);
     s.add_int("verify_candidates", 8,
@@ -69,7 +62,7 @@ class ScalingNlpRefiner final : public Refiner {
         .range(1, 1000);
     s.add_bool("warm_start", true, "Start from the previous frame's solution");
     add_field_smoothing_parameter(s);
-    add_scaling_objective_parameters(s);
+    s.append(scaling_objective_parameters().schema());
     return s;
   }
 
@@ -79,7 +72,7 @@ class ScalingNlpRefiner final : public Refiner {
         starts_(static_cast<int>(p.get_int("starts"))),
         spread_(p.get_double("start_spread")),
         max_iterations_(static_cast<int>(p.get_int("max_iterations"))),
-        max_time_(context.time_limits == TimeLimits::kEnforced ? p.get_double("max_time") : 0.0),
+        max_time_(solve_time_limit(p, context.time_limits)),
         tolerance_(p.get_double("tolerance")),
         step_(p.get_double("difference_step")),
         keep_(static_cast<int>(p.get_int("verify_candidates"))),
@@ -87,7 +80,14 @@ class ScalingNlpRefiner final : public Refiner {
         smoothing_(p.get_double("field_smoothing")) {
     const std::vector<double>& b = p.get_doubles("scale_bounds");  // checked by the objective's schema
     bounds_ = {b[0], b[1], b[2], b[3]};
-    if (ipopt_) app_ = make_refiner_ipopt(max_iterations_, tolerance_, max_time_);
+    if (ipopt_) {
+      ipopt::Setup setup;
+      setup.max_iterations = max_iterations_;
+      setup.tolerance = tolerance_;
+      setup.max_solve_time = max_time_;
+      setup.adaptive_barrier = true;
+      app_.emplace(setup);
+    }
   }
 
   void reset() override { previous_.reset(); }
@@ -157,14 +157,9 @@ class ScalingNlpRefiner final : public Refiner {
   std::string solve_ipopt(ScalingProblem& problem, const std::array<double, 4>& bounds,
                           const std::array<double, 2>& start, Refinement& out) {
     Ipopt::SmartPtr<ScalingTnlp> nlp = new ScalingTnlp(problem, bounds, start);
-    Ipopt::ApplicationReturnStatus status;
-    {
-      const std::lock_guard<std::mutex> lock(ipopt_mutex());  // MUMPS is not thread-safe
-      status = app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
-    }
-    if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app_->Statistics(); Ipopt::IsValid(stats))
-      out.iterations += stats->IterationCount();
-    return "status " + std::to_string(static_cast<int>(status));
+    const ipopt::SolveResult result = app_->solve(*nlp);
+    out.iterations += result.iterations;
+    return "status " + std::to_string(static_cast<int>(result.status)) + (result.time_limit ? " (time limit)" : "");
   }
 
   std::string solve_slsqp(ScalingProblem& problem, const std::array<double, 4>& bounds,
@@ -198,7 +193,7 @@ class ScalingNlpRefiner final : public Refiner {
   bool warm_start_;
   double smoothing_;
   std::array<double, 4> bounds_{};
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  std::optional<ipopt::Application> app_;
   std::optional<std::array<double, 2>> previous_;
 };
 

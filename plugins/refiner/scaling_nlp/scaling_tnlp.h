@@ -2,16 +2,15 @@
 // ScalingProblem as an Ipopt TNLP: two variables (w_x, w_y) in their box, one constraint per
 // tube point, finite-difference first derivatives, Ipopt's limited-memory Hessian.
 
-#include <coin/IpTNLP.hpp>
-
 #include <array>
 #include <vector>
 
+#include "quiet_ipopt.h"
 #include "scaling_problem.h"
 
 namespace saferpath::refiner {
 
-class ScalingTnlp final : public Ipopt::TNLP {
+class ScalingTnlp final : public ipopt::TimedTnlp {
  public:
   // Bounds [w_x min, w_x max, w_y min, w_y max]; `start` inside them.
   ScalingTnlp(ScalingProblem& problem, std::array<double, 4> bounds, std::array<double, 2> start);

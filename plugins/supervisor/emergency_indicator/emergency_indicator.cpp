@@ -14,6 +14,7 @@
 
 #include "free_space_side.h"
 #include "saferpath/plugin.h"
+#include "saferpath/tube.h"
 #include "saferpath/safety_supervisor.h"
 
 namespace saferpath::supervisor {
@@ -35,7 +36,10 @@ class EmergencyIndicator final : public SafetySupervisor {
     s.add_double("region_x_max", 1.5, "Near field: end ahead of the robot").unit("m").greater_than(0);
     s.add_double("region_half_width", 1.0, "Near field: extent to each side").unit("m").greater_than(0);
     s.add_double("region_resolution", 0.05, "Near field: grid spacing").unit("m").greater_than(0);
-    s.add_double("free_below", 0.0, "A near-field point is free when its score is below this").range(-1, 1);
+    s.add_double("free_below", kObstacleBoundary,
+                 "A near-field point counts as free (for the rotation direction) when its score is below this "
+                 "(default: the obstacle boundary 0)")
+        .range(-1, 1);
     s.add_check([](const Parameters& p) {
       if (!(p.get_double("region_x_min") < p.get_double("region_x_max")))
         p.fail("region_x_max", "must be greater than region_x_min");
@@ -61,10 +65,15 @@ class EmergencyIndicator final : public SafetySupervisor {
 
   Decision decide(const SupervisionRequest& request) override {
     const Refinement& r = request.refinement;
-    const bool usable = r.feasible && !r.trajectory.empty() && r.trajectory.is_finite();
+    const bool finite = !r.trajectory.empty() && r.trajectory.is_finite();
+    const bool claim_holds = !r.unchecked_claim || (finite && verify_feasibility(r.trajectory, request.field, *r.unchecked_claim).safe);
+    const bool usable = r.feasible && finite && claim_holds;
     if (!rotating_) {
       if (usable) return Decision::track(r.trajectory, "refinement feasible");
-      return start_rotation(request, r.feasible ? "refinement unusable" : "refinement infeasible");
+      const char* cause = !r.feasible ? "refinement infeasible"
+                          : !finite   ? "refinement unusable"
+                                      : "refinement failed the supervisor's tube check (the refiner did not verify it)";
+      return start_rotation(request, cause);
     }
     rotated_ += std::abs(wrap_angle(request.state.pose.theta - last_heading_));
     last_heading_ = request.state.pose.theta;

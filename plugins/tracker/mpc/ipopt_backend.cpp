@@ -1,15 +1,12 @@
 // Ipopt back end of the MPC: the same single-shooting problem with the analytic gradient and
-// either the exact Hessian or limited-memory BFGS. MUMPS only, banner off, no ipopt.opt read,
-// no console output at all (the application is created without a console journal).
-#include <coin/IpIpoptApplication.hpp>
-#include <coin/IpSolveStatistics.hpp>
-#include <coin/IpTNLP.hpp>
-
+// either the exact Hessian or limited-memory BFGS, set up and solved as every Ipopt problem of
+// SaferPath's plugins is (quiet_ipopt.h).
 #include <algorithm>
-#include <mutex>
+#include <optional>
+#include <stdexcept>
 
 #include "mpc_solver.h"
-#include "saferpath/ipopt_lock.h"
+#include "quiet_ipopt.h"
 
 namespace saferpath::mpc {
 namespace {
@@ -18,7 +15,7 @@ using Ipopt::Index;
 using Ipopt::Number;
 
 // The MPC problem seen through Ipopt's TNLP interface (no general constraints).
-class ShootingNlp final : public Ipopt::TNLP {
+class ShootingNlp final : public ipopt::TimedTnlp {
  public:
   ShootingNlp(const MpcProblem& problem, const std::vector<double>& guess) : problem_(problem), guess_(guess) {}
 
@@ -128,49 +125,37 @@ SolveOutcome outcome_of(Ipopt::SolverReturn s) {
 class IpoptSolver final : public MpcSolver {
  public:
   IpoptSolver(const SolverLimits& limits, bool exact_hessian)
-      : app_(new Ipopt::IpoptApplication(false)), name_(exact_hessian ? "ipopt-exact" : "ipopt-lbfgs") {
-    Ipopt::OptionsList& o = *app_->Options();
-    o.SetStringValue("sb", "yes");
-    o.SetIntegerValue("print_level", 0);
-    o.SetStringValue("linear_solver", "mumps");
-    o.SetStringValue("hessian_approximation", exact_hessian ? "exact" : "limited-memory");
-    o.SetIntegerValue("max_iter", limits.max_iterations);
-    if (limits.max_time > 0) o.SetNumericValue("max_cpu_time", limits.max_time);
-    o.SetNumericValue("tol", limits.tolerance);
-    initialized_ = app_->Initialize("") == Ipopt::Solve_Succeeded;
-  }
+      : app_(setup_of(limits, exact_hessian)), name_(exact_hessian ? "ipopt-exact" : "ipopt-lbfgs") {}
 
   SolveReport solve(const MpcProblem& problem, std::vector<double>& u) override {
     SolveReport report;
     report.backend = name_;
-    if (!initialized_) {
-      report.message = "Ipopt initialisation failed";
-      return report;
-    }
     Ipopt::SmartPtr<ShootingNlp> nlp = new ShootingNlp(problem, u);
-    Ipopt::ApplicationReturnStatus app_status;
-    {
-      const std::lock_guard<std::mutex> lock(ipopt_mutex());  // MUMPS is not thread-safe
-      app_status = app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
-    }
+    const ipopt::SolveResult result = app_.solve(*nlp);
     if (!nlp->finalized() || nlp->solution().size() != u.size()) {
-      report.message = "Ipopt returned status " + std::to_string(static_cast<int>(app_status)) + " without a solution";
+      report.message = "Ipopt returned status " + std::to_string(static_cast<int>(result.status)) + " without a solution";
       return report;
     }
-    report.message = status_text(nlp->status());
-    report.outcome = outcome_of(nlp->status());
+    report.message = result.time_limit ? "time limit" : status_text(nlp->status());
+    report.outcome = result.time_limit ? SolveOutcome::kLimitReached : outcome_of(nlp->status());
     report.cost = nlp->cost();
-    if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app_->Statistics(); Ipopt::IsValid(stats)) {
-      report.iterations = stats->IterationCount();
-    }
+    report.iterations = result.iterations;
     if (report.outcome != SolveOutcome::kFailed) u = nlp->solution();
     return report;
   }
 
  private:
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  static ipopt::Setup setup_of(const SolverLimits& limits, bool exact_hessian) {
+    ipopt::Setup setup;
+    setup.max_iterations = limits.max_iterations;
+    setup.tolerance = limits.tolerance;
+    setup.max_solve_time = limits.max_solve_time;
+    setup.exact_hessian = exact_hessian;
+    return setup;
+  }
+
+  ipopt::Application app_;
   std::string name_;
-  bool initialized_ = false;
 };
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "saferpath/solve_time_limit.h"
+
 namespace saferpath::mpc {
 namespace {
 
@@ -28,23 +30,23 @@ ParameterSchema mpc_schema() {
   s.add_doubles("r", {2.0, 2.0}, "Control weight R = diag(v, omega)").unit("s^2/m^2, s^2/rad^2").at_least(0).length(2, 2);
   s.add_doubles("r_rate", {2.0, 2.0}, "Control-rate weight on u_k - u_(k-1), u_(-1) = measured velocity")
       .unit("s^2/m^2, s^2/rad^2").at_least(0).length(2, 2);
-  s.add_double("max_linear_velocity", 0.0, "Upper bound on v; the robot's if absent, never looser than the robot's")
-      .unit("m/s").greater_than(0).optional();
-  s.add_double("min_linear_velocity", 0.0, "Lower bound on v (< 0 allows reversing); the robot's if absent, never looser")
-      .unit("m/s").optional();
-  s.add_double("max_angular_velocity", 0.0, "Bound on |omega|; the robot's if absent, never looser")
-      .unit("rad/s").greater_than(0).optional();
+  s.add_optional(ParamType::kDouble, "max_linear_velocity", "Upper bound on v; the robot's if absent, never looser than the robot's")
+      .unit("m/s").greater_than(0);
+  s.add_optional(ParamType::kDouble, "min_linear_velocity", "Lower bound on v (< 0 allows reversing); the robot's if absent, never looser")
+      .unit("m/s");
+  s.add_optional(ParamType::kDouble, "max_angular_velocity", "Bound on |omega|; the robot's if absent, never looser")
+      .unit("rad/s").greater_than(0);
   s.add_bool("acceleration_bounds", true,
              "Bound u_k within (k+1) dt times the acceleration limit of the measured velocity");
-  s.add_double("max_linear_acceleration", 0.0, "Linear acceleration limit; the robot's if absent, never looser")
-      .unit("m/s^2").greater_than(0).optional();
-  s.add_double("max_angular_acceleration", 0.0, "Angular acceleration limit; the robot's if absent, never looser")
-      .unit("rad/s^2").greater_than(0).optional();
-  s.add_double("reference_speed", 0.0, "Speed along the trajectory's arc length at which the reference is resampled; "
+  s.add_optional(ParamType::kDouble, "max_linear_acceleration", "Linear acceleration limit; the robot's if absent, never looser")
+      .unit("m/s^2").greater_than(0);
+  s.add_optional(ParamType::kDouble, "max_angular_acceleration", "Angular acceleration limit; the robot's if absent, never looser")
+      .unit("rad/s^2").greater_than(0);
+  s.add_optional(ParamType::kDouble, "reference_speed", "Speed along the trajectory's arc length at which the reference is resampled; "
                "the effective max_linear_velocity if absent (capped by it)")
-      .unit("m/s").greater_than(0).optional();
+      .unit("m/s").greater_than(0);
   s.add_int("max_iterations", 100, "Solver iteration limit (SLSQP: cost evaluations; Ipopt: iterations)").at_least(1);
-  s.add_double("max_solve_time", 0.05, "Solver time limit (SLSQP wall time, Ipopt CPU time; ignored where the run's TimeLimits are budgets only)").unit("s").greater_than(0);
+  add_solve_time_parameter(s, 0.05);
   s.add_double("tolerance", 1e-6, "SLSQP: relative cost tolerance; Ipopt: `tol` on the scaled NLP error").greater_than(0);
   s.add_bool("warm_start", true, "Start from the previous solution shifted by one step (reset() clears it)");
   s.add_bool("accept_limit_reached", true,
@@ -78,7 +80,7 @@ MpcSettings read_mpc_settings(const Parameters& p, const RobotDescription& robot
     s.backend = p.get_enum("ipopt_hessian") == "exact" ? Backend::kIpoptExact : Backend::kIpoptLimitedMemory;
   }
   s.limits.max_iterations = static_cast<int>(p.get_int("max_iterations"));
-  s.limits.max_time = time_limits == TimeLimits::kEnforced ? p.get_double("max_solve_time") : 0.0;
+  s.limits.max_solve_time = solve_time_limit(p, time_limits);
   s.limits.tolerance = p.get_double("tolerance");
   s.warm_start = p.get_bool("warm_start");
   s.accept_limit_reached = p.get_bool("accept_limit_reached");

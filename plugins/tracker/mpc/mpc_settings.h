@@ -16,20 +16,21 @@ namespace saferpath::mpc {
 enum class Backend { kSlsqp, kIpoptExact, kIpoptLimitedMemory };
 
 // Everything the tracker needs, in SI units, limits already intersected with the robot's.
+// No defaults here: mpc_schema() holds the only ones and read_mpc_settings() sets every field.
 struct MpcSettings {
-  int horizon = 10;                   // K
-  double dt = 0.1;                    // s
+  int horizon{};                      // K
+  double dt{};                        // s
   MpcWeights weights;
-  double max_v = 0.2, min_v = 0.0;    // m/s, effective (the tighter of robot and parameter)
-  double max_omega = 1.0;             // rad/s, effective
-  bool acceleration_bounds = true;    // bound u_k by the measured velocity +- a (k+1) dt
-  double max_linear_acceleration = 1.0;   // m/s^2, effective
-  double max_angular_acceleration = 3.0;  // rad/s^2, effective
-  double reference_speed = 0.2;       // m/s along the reference's arc length
+  double max_v{}, min_v{};            // m/s, effective (the tighter of robot and parameter)
+  double max_omega{};                 // rad/s, effective
+  bool acceleration_bounds{};         // bound u_k by the measured velocity +- a (k+1) dt
+  double max_linear_acceleration{};   // m/s^2, effective
+  double max_angular_acceleration{};  // rad/s^2, effective
+  double reference_speed{};           // m/s along the reference's arc length
   Backend backend = Backend::kSlsqp;
   SolverLimits limits;
-  bool warm_start = true;
-  bool accept_limit_reached = true;   // use the last iterate when a limit stops the solver
+  bool warm_start{};
+  bool accept_limit_reached{};        // use the last iterate when a limit stops the solver
 
   // The robot limits the fallback command obeys (velocities and accelerations above).
   RobotDescription limits_as_robot(const RobotDescription& robot) const;

@@ -9,11 +9,11 @@
 
 namespace saferpath::mpc {
 
-// Limits shared by every back end.
+// Limits shared by every back end (from the tracker's schema: no defaults here).
 struct SolverLimits {
-  int max_iterations = 100;     // >= 1
-  double max_time = 0.05;       // s of solver time, >= 0 (0 = no time limit)
-  double tolerance = 1e-6;      // relative tolerance on the cost (NLopt) / NLP error (Ipopt), > 0
+  int max_iterations{};         // >= 1
+  double max_solve_time{};      // s of wall-clock time per solve, >= 0 (0 = no limit)
+  double tolerance{};           // relative tolerance on the cost (NLopt) / NLP error (Ipopt), > 0
 };
 
 // How a solve ended.
@@ -46,8 +46,10 @@ class MpcSolver {
 // NLopt SLSQP with the analytic gradient.
 std::unique_ptr<MpcSolver> make_slsqp_solver(const SolverLimits& limits);
 
-// Ipopt (MUMPS, banner off, no ipopt.opt read) with the analytic gradient and either the exact
-// Hessian (`exact_hessian` true) or its limited-memory quasi-Newton approximation.
+// Ipopt (quiet_ipopt.h: MUMPS, silent, no ipopt.opt read, the wall-clock limit per solve) with
+// the analytic gradient and either the exact Hessian (`exact_hessian` true) or its
+// limited-memory quasi-Newton approximation. Throws std::runtime_error when Ipopt cannot
+// initialise (the tracker's construction fails with it).
 std::unique_ptr<MpcSolver> make_ipopt_solver(const SolverLimits& limits, bool exact_hessian);
 
 }  // namespace saferpath::mpc

@@ -101,7 +101,7 @@ class SlsqpSolver final : public MpcSolver {
     opt_ = nlopt_create(NLOPT_LD_SLSQP, n);
     if (opt_ == nullptr) return false;
     nlopt_set_maxeval(opt_, limits_.max_iterations);
-    if (limits_.max_time > 0) nlopt_set_maxtime(opt_, limits_.max_time);
+    if (limits_.max_solve_time > 0) nlopt_set_maxtime(opt_, limits_.max_solve_time);
     nlopt_set_ftol_rel(opt_, limits_.tolerance);
     return true;
   }

@@ -13,11 +13,11 @@
 namespace saferpath::mpc {
 
 // Diagonal weights of the MPC cost.
-struct MpcWeights {
-  std::array<double, 3> q{20.0, 40.0, 20.0};        // stage state weight (x, y, theta), 1/m^2, 1/m^2, 1/rad^2
-  std::array<double, 3> q_terminal{20.0, 40.0, 20.0};  // terminal state weight Q_f, same units
-  std::array<double, 2> r{2.0, 2.0};                 // control weight (v, omega), s^2/m^2, s^2/rad^2
-  std::array<double, 2> r_rate{2.0, 2.0};            // control-rate weight on u_k - u_{k-1}, same units
+struct MpcWeights {  // the tracker's q, q_terminal, r, r_rate (its schema holds the defaults)
+  std::array<double, 3> q{};           // stage state weight (x, y, theta), 1/m^2, 1/m^2, 1/rad^2
+  std::array<double, 3> q_terminal{};  // terminal state weight Q_f, same units
+  std::array<double, 2> r{};           // control weight (v, omega), s^2/m^2, s^2/rad^2
+  std::array<double, 2> r_rate{};      // control-rate weight on u_k - u_{k-1}, same units
 };
 
 // One MPC problem: minimise over u = (v_0, omega_0, ..., v_{K-1}, omega_{K-1})

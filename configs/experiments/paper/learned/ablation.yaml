@@ -17,7 +17,7 @@ methods:
   nomad_mpc: {label: "NoMaD + MPC (control)", extends: ../../../methods/guidance_mpc.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
   wo_tsm: {label: "w/o TSM", extends: ../../../methods/saferpath_narrow.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}, mapper: none}}
   wo_mp_sves: {label: "w/o MP-SVES (Ipopt, 50 iterations)", extends: ../../../methods/saferpath_narrow.yaml,
-               pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}, refiner: {plugin: ipopt, threshold: -0.1, tube_margin: 0.0, max_cpu_time: 0.25, max_iterations: 50,
+               pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}, refiner: {plugin: ipopt, threshold: -0.1, tube_margin: 0.0, max_solve_time: 0.25, max_iterations: 50,
                                                       min_forward_from: blind_zone, min_forward_length: 0.25}}}
   wo_em: {label: "w/o Em", extends: ../../../methods/saferpath_narrow.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}, supervisor: passthrough}}
   safest: {label: "SaferPath (NoMaD, safest sample)", extends: ../../../methods/saferpath_narrow.yaml,
