@@ -26,7 +26,7 @@ saferpath_add_benchmark(bench_mpc SOURCES mpc_bench.cpp DEPENDS saferpath_tracke
 set(_tsm ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm)
 saferpath_add_benchmark(bench_tsm
   SOURCES tsm_bench.cpp ${_tsm}/free_space_classifier.cpp ${_tsm}/free_space_refinement.cpp
-          ${_tsm}/signed_score.cpp ${_tsm}/tsm_score_field.cpp
+          ${_tsm}/signed_score.cpp ${_tsm}/tsm_score_field.cpp ${_tsm}/tsm_parameters.cpp
   LINK opencv_imgproc saferpath_tsm_score_lookup INCLUDE ${_tsm}
   DEPENDS saferpath_mapper_tsm saferpath_depth_sim_depth)
 

@@ -14,6 +14,7 @@
 
 #include "../tests/plugins/tsm_test_support.h"
 #include "build_plugins.h"
+#include "memory_parameters.h"
 #include "occupancy_memory.h"
 #include "saferpath/traversability_mapper.h"
 #include "scan_sources.h"
@@ -68,7 +69,7 @@ void BM_OctomapDepthUpdate(benchmark::State& state) {
   const bool planar = state.range(3) != 0;
   const CameraModel camera = test::scene_camera(width, height);
   const Drive drive = make_drive(camera, 40);
-  octomap_memory::MemorySettings settings;  // 5 cm voxels, 4 m range, 16 m window
+  octomap_memory::MemorySettings settings = octomap_memory::memory_defaults();  // 5 cm voxels, 4 m range, 16 m window
   settings.planar = planar;
   octomap_memory::OccupancyMemory memory(settings);
   octomap_memory::DepthScanner scanner(camera, stride, settings.band_min, settings.band_max, settings.max_range,
@@ -113,7 +114,7 @@ void BM_OctomapGroundProjectionUpdate(benchmark::State& state) {
   auto tsm = test::make_plugin<TraversabilityMapper>(registry(), robot, "{plugin: tsm, depth: sim_depth}", 1);
   std::vector<cv::Mat> images;
   for (std::size_t f = 0; f < drive.depth.size(); ++f) images.push_back(tsm->map(observation_of(drive, f))->image());
-  const octomap_memory::MemorySettings settings;
+  const octomap_memory::MemorySettings settings = octomap_memory::memory_defaults();
   octomap_memory::OccupancyMemory memory(settings);
   octomap_memory::GroundBoundaryScanner scanner(camera, memory.planar_height(), settings.max_range);
   std::size_t i = 0;

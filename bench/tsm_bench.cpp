@@ -13,6 +13,7 @@
 #include "saferpath/camera_model.h"
 #include "signed_score.h"
 #include "tsm_score_field.h"
+#include "tsm_parameters.h"
 
 namespace {
 
@@ -46,9 +47,9 @@ void BM_TsmImageStages(benchmark::State& state) {
   cv::setNumThreads(1);
   const int width = static_cast<int>(state.range(0)), height = static_cast<int>(state.range(1));
   const cv::Mat disparity = synthetic_disparity(width, height);
-  tsm::FreeSpaceClassifier classifier{tsm::ClassifierSettings{}};
-  tsm::FreeSpaceRefinement refinement{tsm::RefinementSettings{}};
-  tsm::SignedScore signed_score{tsm::ScoreSettings{}};
+  tsm::FreeSpaceClassifier classifier{tsm::classifier_defaults()};
+  tsm::FreeSpaceRefinement refinement{tsm::refinement_defaults()};
+  tsm::SignedScore signed_score{tsm::score_defaults()};
   cv::Mat free_mask, score;
   for (auto _ : state) {
     classifier.classify(disparity, free_mask);
@@ -64,8 +65,8 @@ void BM_TsmImageStagesUnrefined(benchmark::State& state) {
   cv::setNumThreads(1);
   const int width = static_cast<int>(state.range(0)), height = static_cast<int>(state.range(1));
   const cv::Mat disparity = synthetic_disparity(width, height);
-  tsm::FreeSpaceClassifier classifier{tsm::ClassifierSettings{}};
-  tsm::SignedScore signed_score{tsm::ScoreSettings{}};
+  tsm::FreeSpaceClassifier classifier{tsm::classifier_defaults()};
+  tsm::SignedScore signed_score{tsm::score_defaults()};
   cv::Mat free_mask, score;
   for (auto _ : state) {
     classifier.classify(disparity, free_mask);
@@ -80,9 +81,9 @@ template <bool kGradient>
 void BM_TsmFieldLookUp(benchmark::State& state) {
   cv::setNumThreads(1);
   const cv::Mat disparity = synthetic_disparity(96, 96);
-  tsm::FreeSpaceClassifier classifier{tsm::ClassifierSettings{}};
-  tsm::FreeSpaceRefinement refinement{tsm::RefinementSettings{}};
-  tsm::SignedScore signed_score{tsm::ScoreSettings{}};
+  tsm::FreeSpaceClassifier classifier{tsm::classifier_defaults()};
+  tsm::FreeSpaceRefinement refinement{tsm::refinement_defaults()};
+  tsm::SignedScore signed_score{tsm::score_defaults()};
   cv::Mat free_mask, score;
   classifier.classify(disparity, free_mask);
   refinement.refine(classifier, free_mask);

@@ -79,6 +79,7 @@ saferpath_add_test(tsm_tests LABELS core
           ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm/free_space_refinement.cpp
           ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm/signed_score.cpp
           ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm/tsm_score_field.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm/tsm_parameters.cpp
   LINK opencv_imgproc saferpath_tsm_score_lookup)
 target_include_directories(tsm_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/mapper/tsm)
 # The score memory around a per-frame mapper (its field compiled in directly).
@@ -129,7 +130,7 @@ add_dependencies(worker_process_tests saferpath_plugins)
 add_dependencies(experiment_tests saferpath_plugins)
 
 # Guidance for simulated experiments: `route` (OMPL; its planner compiled in directly) and `explore`.
-saferpath_add_test(guidance_tests LABELS core SOURCES plugins/route_guidance_test.cpp plugins/route_plan_cache_test.cpp plugins/explore_guidance_test.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/route_planner.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/plan_cache.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/ompl_log_router.cpp LINK saferpath::sim saferpath_ompl)
+saferpath_add_test(guidance_tests LABELS core SOURCES plugins/route_guidance_test.cpp plugins/route_plan_cache_test.cpp plugins/explore_guidance_test.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/route_planner.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/plan_cache.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/route_parameters.cpp ${PROJECT_SOURCE_DIR}/plugins/guidance/route/ompl_log_router.cpp LINK saferpath::sim saferpath_ompl)
 target_include_directories(guidance_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/guidance/route)
 add_dependencies(guidance_tests saferpath_guidance_route saferpath_guidance_explore)
 

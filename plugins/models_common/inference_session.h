@@ -30,6 +30,10 @@ enum class Backend {
   kTorch,   // the TorchScript twin through libtorch
 };
 
+// How a session runs. These member defaults are the library's, for programs and tests that open
+// a session themselves (OpenCV, one thread: the same on every build); a configuration block
+// gets the schema's instead (backend: auto) through backend_options(). Not a second default of
+// one key: two callers, two documented defaults.
 struct BackendOptions {
   Backend backend = Backend::kOpenCv;
   int torch_threads = 1;  // libtorch intra-op threads (process-wide; set before every forward)

@@ -49,9 +49,10 @@ std::string topomap_folder(const Parameters& parameters, const MissionContext* m
 void add_metric_parameters(ParameterSchema& schema);
 
 // How model units become a robot-frame trajectory.
+// No defaults here: metric_settings() fills both from the schema (add_metric_parameters) and the robot.
 struct MetricSettings {
-  double scale = 0.5;  // metres per model unit (one training waypoint step)
-  double dt = 1.0;     // seconds between waypoints: scale / nominal speed
+  double scale{};  // metres per model unit (one training waypoint step)
+  double dt{};     // seconds between waypoints: scale / nominal speed
 };
 // nominal_speed 0 means the robot's max_linear_velocity.
 MetricSettings metric_settings(const Parameters& parameters, const RobotDescription& robot);

@@ -12,14 +12,15 @@
 
 namespace saferpath::models {
 
+// No defaults here: odometry_navigator() (navigation_parameters.h) fills every field from the schema.
 struct OdometryNavigatorSettings {
-  std::size_t radius = 4;         // segments searched on each side of the closest node
-  std::int64_t goal_node = -1;    // -1 = the last node
-  double lookahead = 1.0;         // metres of route between the robot's progress and the subgoal
+  std::size_t radius{};         // segments searched on each side of the closest node
+  std::int64_t goal_node{};    // -1 = the last node
+  double lookahead{};         // metres of route between the robot's progress and the subgoal
   // < 0: the goal is reached when the closest node is the goal node (the visual mode's upstream
   // rule); >= 0: when the robot is within this many metres of the goal node's position.
-  double goal_distance = -1.0;
-  double metres_per_step = 1.0;   // TopomapStep::distances are reported in these steps
+  double goal_distance{};
+  double metres_per_step{};   // TopomapStep::distances are reported in these steps
 };
 
 // Localisation by odometry on the route the nodes' recorded poses trace.

@@ -65,14 +65,15 @@ enum class SubgoalRule {
   kGnmVint,
 };
 
+// No defaults here: topomap_settings() (navigation_parameters.h) fills every field from the schema.
 struct TopomapSettings {
-  std::size_t radius = 4;        // r: the window is [closest - r, closest + r + 1] within [0, goal]
-  double close_threshold = 3.0;  // temporal steps
-  std::int64_t goal_node = -1;   // -1 = the last node
+  std::size_t radius{};        // r: the window is [closest - r, closest + r + 1] within [0, goal]
+  double close_threshold{};  // temporal steps
+  std::int64_t goal_node{};   // -1 = the last node
   // < 0: the goal is reached when the closest node becomes the goal node (upstream: already when
   // the node before it is within close_threshold). >= 0: only when the goal node itself is in the
   // window with a predicted distance <= goal_threshold (temporal steps).
-  double goal_threshold = -1.0;
+  double goal_threshold{};
 };
 
 // What one localisation step found (node indices are absolute).

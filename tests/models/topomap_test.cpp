@@ -39,7 +39,7 @@ std::function<double(std::size_t)> at(double position, double offset = 0.0) {
 }
 
 TEST(TopomapNavigator, WindowIsAroundTheClosestNodeAndStopsAtTheGoal) {
-  TopomapNavigator nav(20, {4, 3.0, -1}, SubgoalRule::kNomad);
+  TopomapNavigator nav(20, {4, 3.0, -1, -1.0}, SubgoalRule::kNomad);
   EXPECT_EQ(nav.goal_node(), 19u);
   ScriptedDistances model;
   model.distance = at(10.0);  // far from the start: nearest in [0, 5] is node 5
@@ -66,7 +66,7 @@ TEST(TopomapNavigator, AGoalThresholdWaitsForTheGoalNodeItself) {
   const double spacing = 2.4, goal = 9 * spacing;
   double first_reached[2] = {-1.0, -1.0};
   for (int variant = 0; variant < 2; ++variant) {
-    TopomapSettings settings{4, 3.0, -1};
+    TopomapSettings settings{4, 3.0, -1, -1.0};
     settings.goal_threshold = variant == 0 ? -1.0 : 1.0;
     TopomapNavigator nav(10, settings, SubgoalRule::kGnmVint);
     ScriptedDistances model;
@@ -85,7 +85,7 @@ TEST(TopomapNavigator, AGoalThresholdWaitsForTheGoalNodeItself) {
 }
 
 TEST(TopomapNavigator, NomadAdvancesTheSubgoalWhenCloseAndStaysOtherwise) {
-  TopomapNavigator nav(6, {4, 3.0, -1}, SubgoalRule::kNomad);
+  TopomapNavigator nav(6, {4, 3.0, -1, -1.0}, SubgoalRule::kNomad);
   ScriptedDistances model;
   // Far from everything (nearest node 0 at 5 steps): subgoal = the nearest node itself.
   model.distance = at(0.0, 5.0);
@@ -113,7 +113,7 @@ TEST(TopomapNavigator, NomadAdvancesTheSubgoalWhenCloseAndStaysOtherwise) {
 }
 
 TEST(TopomapNavigator, GnmVintAdvancesTheClosestNodeWhenClose) {
-  TopomapNavigator nav(6, {4, 3.0, -1}, SubgoalRule::kGnmVint);
+  TopomapNavigator nav(6, {4, 3.0, -1, -1.0}, SubgoalRule::kGnmVint);
   ScriptedDistances model;
   model.distance = at(0.0, 4.0);  // d_min = 4 > 3: stay, predict toward node 0
   TopomapStep s = nav.step(model);
@@ -132,7 +132,7 @@ TEST(TopomapNavigator, GnmVintAdvancesTheClosestNodeWhenClose) {
 }
 
 TEST(TopomapNavigator, ExplicitGoalNodeBoundsTheWindowAndResetReturnsToNodeZero) {
-  TopomapNavigator nav(10, {2, 3.0, 4}, SubgoalRule::kNomad);
+  TopomapNavigator nav(10, {2, 3.0, 4, -1.0}, SubgoalRule::kNomad);
   ScriptedDistances model;
   model.distance = at(9.0);  // the robot looks like node 9, but the goal is node 4
   TopomapStep s = nav.step(model);
@@ -143,13 +143,13 @@ TEST(TopomapNavigator, ExplicitGoalNodeBoundsTheWindowAndResetReturnsToNodeZero)
   EXPECT_TRUE(s.goal_reached);
   nav.reset();
   EXPECT_EQ(nav.closest_node(), 0u);
-  EXPECT_THROW(TopomapNavigator(10, {2, 3.0, 10}, SubgoalRule::kNomad), std::invalid_argument);
+  EXPECT_THROW(TopomapNavigator(10, {2, 3.0, 10, -1.0}, SubgoalRule::kNomad), std::invalid_argument);
   EXPECT_THROW(TopomapNavigator(10, {2, 3.0, -2}, SubgoalRule::kNomad), std::invalid_argument);
   EXPECT_THROW(TopomapNavigator(0, {}, SubgoalRule::kNomad), std::invalid_argument);
 }
 
 TEST(TopomapNavigator, FirstMinimumWinsAndBadModelOutputIsRefused) {
-  TopomapNavigator nav(5, {4, 0.5, -1}, SubgoalRule::kNomad);
+  TopomapNavigator nav(5, {4, 0.5, -1, -1.0}, SubgoalRule::kNomad);
   ScriptedDistances model;
   model.distance = [](std::size_t node) { return node == 1 || node == 3 ? 1.0 : 9.0; };
   EXPECT_EQ(nav.step(model).nearest, 1u);  // numpy argmin: the first
@@ -170,6 +170,7 @@ std::vector<Pose2> straight_route() {
 OdometryNavigatorSettings odometry_settings(std::size_t radius, double lookahead, double goal_distance) {
   OdometryNavigatorSettings o;
   o.radius = radius;
+  o.goal_node = -1;
   o.lookahead = lookahead;
   o.goal_distance = goal_distance;
   o.metres_per_step = 0.25;

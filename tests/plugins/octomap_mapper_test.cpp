@@ -16,6 +16,7 @@
 
 #include "cpu_features.h"
 #include "fused_lookup.h"
+#include "memory_parameters.h"
 #include "occupancy_memory.h"
 #include "octomap_score_field.h"
 #include "saferpath/config_error.h"
@@ -30,7 +31,7 @@ using octomap::point3d;
 
 // A volumetric memory (every layer of the band read) with a 10 m window.
 MemorySettings small_settings() {
-  MemorySettings s;
+  MemorySettings s = octomap_memory::memory_defaults();
   s.planar = false;
   s.window = 10.0;
   s.field_radius = 3.0;

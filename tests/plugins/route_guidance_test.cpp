@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "../support/plugin_factory.h"
+#include "route_parameters.h"
 #include "route_planner.h"
 #include "saferpath/config_validation.h"
 #include "saferpath/guidance_source.h"
@@ -52,7 +53,7 @@ double min_dense_clearance(const PriorMap& map, const std::vector<Point2>& path)
 }
 
 route::PlannerSettings settings() {
-  route::PlannerSettings s;
+  route::PlannerSettings s = route::planner_defaults();
   s.required_clearance = kRequired;
   s.max_iterations = 3000;
   return s;

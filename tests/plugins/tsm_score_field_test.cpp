@@ -21,6 +21,7 @@
 #include "saferpath/camera_model.h"
 #include "score_lookup.h"
 #include "signed_score.h"
+#include "tsm_parameters.h"
 
 namespace saferpath::tsm {
 namespace {
@@ -52,7 +53,7 @@ TEST(TsmSignedScore, DistancesMatchBruteForceEuclideanTransform) {
     free_mask.at<unsigned char>(rows - 1, cols - 1) = 255;
     const cv::Mat expected = brute_force_distance(free_mask);
 
-    ScoreSettings settings;
+    ScoreSettings settings = score_defaults();
     settings.normalisation = ScoreSettings::Normalisation::kFixedScale;
     settings.distance_scale = 1000.0;  // no clipping: score * 1000 = signed distance - offset
     SignedScore signed_score(settings);
@@ -69,7 +70,7 @@ TEST(TsmSignedScore, DistancesMatchBruteForceEuclideanTransform) {
         largest = std::max(largest, d - 0.5);
       }
     // Per-frame maximum (official): the largest |score| is exactly 1.
-    SignedScore frame_max(ScoreSettings{});
+    SignedScore frame_max(score_defaults());
     frame_max.compute(free_mask, score);
     double lo = 0, hi = 0;
     cv::minMaxLoc(score, &lo, &hi);
@@ -96,7 +97,7 @@ TEST(TsmSignedScore, BoundingBoxTransformsEqualWholeImageTransforms) {
     if (free_count == 0 || free_count == rows * cols) continue;
     for (const auto normalisation :
          {ScoreSettings::Normalisation::kFrameMax, ScoreSettings::Normalisation::kFixedScale}) {
-      ScoreSettings settings;
+      ScoreSettings settings = score_defaults();
       settings.normalisation = normalisation;
       SignedScore signed_score(settings);
       cv::Mat score;
@@ -129,14 +130,14 @@ TEST(TsmSignedScore, BoundingBoxTransformsEqualWholeImageTransforms) {
 }
 
 TEST(TsmSignedScore, OneRegionOnlyAndFixedScaleClipping) {
-  SignedScore s(ScoreSettings{});
+  SignedScore s(score_defaults());
   cv::Mat score;
   s.compute(cv::Mat(5, 6, CV_8UC1, cv::Scalar(255)), score);
   EXPECT_EQ(cv::countNonZero(score != -1.0f), 0);
   s.compute(cv::Mat(5, 6, CV_8UC1, cv::Scalar(0)), score);
   EXPECT_EQ(cv::countNonZero(score != 1.0f), 0);
 
-  ScoreSettings fixed;
+  ScoreSettings fixed = score_defaults();
   fixed.normalisation = ScoreSettings::Normalisation::kFixedScale;
   fixed.distance_scale = 4.0;
   fixed.boundary_offset = 0.0;  // the official distances
@@ -434,7 +435,7 @@ TEST(TsmClassifier, FloorRampIsFreeFlatFrameIsObstacle) {
   // Disparity growing linearly toward the bottom (a floor) in the lower half, flat above.
   cv::Mat d(40, 30, CV_32FC1);
   for (int r = 0; r < 40; ++r) d.row(r).setTo(r < 20 ? 0.0f : (r - 20) / 19.0f);
-  FreeSpaceClassifier classifier{ClassifierSettings{}};
+  FreeSpaceClassifier classifier{classifier_defaults()};
   cv::Mat free_mask;
   classifier.classify(d, free_mask);
   EXPECT_EQ(cv::countNonZero(free_mask.rowRange(25, 40)), 15 * 30);  // floor (borders included)
@@ -446,7 +447,7 @@ TEST(TsmClassifier, FloorRampIsFreeFlatFrameIsObstacle) {
   classifier.classify(flat, free_mask);
   EXPECT_EQ(cv::countNonZero(free_mask), 30);
   EXPECT_EQ(cv::countNonZero(free_mask.row(39)), 30);
-  ClassifierSettings official;
+  ClassifierSettings official = classifier_defaults();
   official.min_gradient = 0.0;
   FreeSpaceClassifier(official).classify(flat, free_mask);
   EXPECT_EQ(cv::countNonZero(free_mask), 40 * 30);
@@ -460,7 +461,7 @@ TEST(TsmClassifier, FloorRampIsFreeFlatFrameIsObstacle) {
 
 TEST(TsmRefinement, CutOffFreeSpaceAndSpecksAreRemoved) {
   cv::Mat d(40, 30, CV_32FC1, cv::Scalar(0.0f));  // flat input: no gradients to analyse
-  FreeSpaceClassifier classifier{ClassifierSettings{}};
+  FreeSpaceClassifier classifier{classifier_defaults()};
   cv::Mat mask;
   classifier.classify(d, mask);
   mask.setTo(0);
@@ -468,7 +469,7 @@ TEST(TsmRefinement, CutOffFreeSpaceAndSpecksAreRemoved) {
   mask(cv::Rect(5, 3, 6, 6)).setTo(255);  // an island far up: not reachable from the robot
   mask.at<unsigned char>(30, 15) = 0;  // a one-pixel obstacle speck in the floor
   mask(cv::Rect(20, 25, 8, 8)).setTo(0);  // a real obstacle (64 px)
-  RefinementSettings settings;
+  RefinementSettings settings = refinement_defaults();
   settings.min_obstacle_fraction = 10.0 / (40 * 30);  // specks below 10 px
   FreeSpaceRefinement refinement(settings);
   refinement.refine(classifier, mask);

@@ -48,6 +48,11 @@ class BoundParameters {
     readers_.push_back([name, field](const Parameters& p, Settings& s) { s.*field = static_cast<int>(p.get_int(name)); });
     return schema_.add_int(name, default_value, std::move(description));
   }
+  ParameterSpec& bind(const std::string& name, std::int64_t Settings::*field, std::int64_t default_value,
+                      std::string description) {
+    readers_.push_back([name, field](const Parameters& p, Settings& s) { s.*field = p.get_int(name); });
+    return schema_.add_int(name, default_value, std::move(description));
+  }
   ParameterSpec& bind(const std::string& name, std::size_t Settings::*field, std::size_t default_value,
                       std::string description) {
     readers_.push_back(
@@ -87,11 +92,23 @@ class BoundParameters {
   // in the order added).
   void derive(Reader reader) { readers_.push_back(std::move(reader)); }
   // Takes over every key, check and reader of `other`, whose settings are the field `part` of
-  // these (a group of parameters shared by several plugins).
+  // these (a group of parameters shared by several plugins). `other` must outlive this.
   template <class Part>
   void include(const BoundParameters<Part>& other, Part Settings::*part) {
     schema_.append(other.schema());
     readers_.push_back([&other, part](const Parameters& p, Settings& s) { other.read_into(p, s.*part); });
+  }
+
+  // A nested mapping `name` validated against `part_parameters`' schema, read into the field
+  // `part` (absent: every default of the part). `part_parameters` must outlive this (a
+  // function-local static, as above).
+  template <class Part>
+  ParameterSpec& bind_section(const std::string& name, const BoundParameters<Part>& part_parameters,
+                              Part Settings::*part, std::string description) {
+    readers_.push_back([name, &part_parameters, part](const Parameters& p, Settings& s) {
+      part_parameters.read_into(p.get_section(name), s.*part);
+    });
+    return schema_.add_section(name, part_parameters.schema(), std::move(description));
   }
 
   ParameterSchema& schema() { return schema_; }

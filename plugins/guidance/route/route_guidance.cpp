@@ -13,6 +13,7 @@
 #include "saferpath/ornstein_uhlenbeck.h"
 #include "route_follower.h"
 #include "plan_cache.h"
+#include "route_parameters.h"
 #include "route_planner.h"
 #include "saferpath/guidance_source.h"
 #include "saferpath/plugin.h"
@@ -24,16 +25,7 @@ namespace {
 class RouteGuidance final : public GuidanceSource {
  public:
   static ParameterSchema schema() {
-    ParameterSchema s;
-    s.add_enum("planner", "rrtstar", {"rrtstar", "rrtsharp"}, "Asymptotically optimal OMPL planner: RRT* or RRT#");
-    s.add_double("clearance_margin", 0.05, "Required prior clearance beyond the footprint's circumscribed radius").unit("m").at_least(0);
-    s.add_double("validity_resolution", 0.02, "Distance between clearance checks along a motion").unit("m").greater_than(0);
-    s.add_int("max_iterations", 4000, "Planner iterations (the deterministic budget)").at_least(1);
-    s.add_double("planning_time", 5.0, "Wall-clock cap on planning and on simplification each (deterministic only when the iteration budget ends first; ignored where the run's TimeLimits are budgets only)").unit("s").greater_than(0);
-    s.add_double("range", 0.0, "Planner's maximum extension per step (0 = OMPL's default from the map size)").unit("m").at_least(0);
-    s.add_double("goal_bias", 0.05, "Probability of sampling the goal").range(0, 1);
-    s.add_bool("simplify", true, "Shorten and smooth the route with OMPL's PathSimplifier (re-checked for clearance)");
-    s.add_double("interpolation_step", 0.05, "Spacing of the stored route's points").unit("m").greater_than(0);
+    ParameterSchema s = route::planner_parameters().schema();
     s.add_int("waypoints", 8, "K: waypoints emitted ahead of the robot each frame").range(1, 1000);
     s.add_double("spacing", 0.25, "Straight-line distance between consecutive waypoints").unit("m").greater_than(0);
     s.add_double("nominal_speed", 0.0, "dt = spacing / nominal_speed (0 = the robot's max linear velocity)").unit("m/s").at_least(0);
@@ -67,15 +59,7 @@ class RouteGuidance final : public GuidanceSource {
     if (ctx.mission != nullptr) mission_ = *ctx.mission;
     const double speed = p.get_double("nominal_speed") > 0.0 ? p.get_double("nominal_speed") : ctx.robot->max_linear_velocity;
     dt_ = spacing_ / speed;
-    settings_.planner = p.get_enum("planner");
-    settings_.required_clearance = ctx.robot->footprint.circumscribed_radius() + p.get_double("clearance_margin");
-    settings_.resolution = p.get_double("validity_resolution");
-    settings_.max_iterations = p.get_int("max_iterations");
-    settings_.max_time = ctx.time_limits == TimeLimits::kEnforced ? p.get_double("planning_time") : 0.0;
-    settings_.range = p.get_double("range");
-    settings_.goal_bias = p.get_double("goal_bias");
-    settings_.simplify = p.get_bool("simplify");
-    settings_.interpolation_step = p.get_double("interpolation_step");
+    settings_ = route::planner_settings(p, *ctx.robot, ctx.time_limits);
     if (!mission_) logger_.warn("no mission given: the first frame will fail (route needs a goal and a prior map)");
     reset();
   }

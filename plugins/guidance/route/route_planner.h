@@ -11,17 +11,19 @@
 
 namespace saferpath::route {
 
+// The planner's settings. No defaults here for what the route plugin's schema declares
+// (route_parameters.h: planner_defaults()); bounds_margin is a constant of the planner.
 struct PlannerSettings {
-  std::string planner = "rrtstar";  // "rrtstar" or "rrtsharp"
-  double required_clearance = 0.25; // metres: a state is valid when prior clearance >= this
-  double resolution = 0.02;         // metres between clearance checks along a motion, > 0
-  double range = 0.0;               // metres: planner's maximum extension (0 = OMPL's default)
-  double goal_bias = 0.05;          // probability of sampling the goal
-  std::int64_t max_iterations = 4000;  // planner iterations (the deterministic budget)
-  double max_time = 5.0;            // seconds: wall-clock cap (ends the search only if hit first); 0 = none
-  bool simplify = true;             // OMPL PathSimplifier (shortcut, B-spline) afterwards
-  double interpolation_step = 0.05; // metres between the returned path points
-  double bounds_margin = 1.0;       // metres added around map bounds, start and goal
+  std::string planner;              // "rrtstar" or "rrtsharp"
+  double required_clearance{};      // metres: a state is valid when prior clearance >= this
+  double resolution{};              // metres between clearance checks along a motion, > 0
+  double range{};                   // metres: planner's maximum extension (0 = OMPL's default)
+  double goal_bias{};               // probability of sampling the goal
+  std::int64_t max_iterations{};    // planner iterations (the deterministic budget)
+  double max_time{};                // seconds: wall-clock cap (ends the search only if hit first); 0 = none
+  bool simplify{};                  // OMPL PathSimplifier (shortcut, B-spline) afterwards
+  double interpolation_step{};      // metres between the returned path points
+  double bounds_margin = 1.0;       // metres added around map bounds, start and goal (not a parameter)
 };
 
 struct PlanResult {

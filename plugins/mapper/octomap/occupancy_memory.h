@@ -20,28 +20,29 @@ namespace saferpath::octomap_memory {
 
 // What the memory keeps and how scans change it. Validated by the plugin's schema; the
 // constructor re-checks the relations it relies on.
+// No defaults here: the octomap schema holds them (memory_parameters.h; memory_defaults()).
 struct MemorySettings {
-  double resolution = 0.05;  // voxel edge, m
-  double max_range = 4.0;    // rays are cut here (free up to the cut, no hit), m
+  double resolution{};  // voxel edge, m
+  double max_range{};    // rays are cut here (free up to the cut, no hit), m
   // Height band (z, m, odometry frame = robot frame on a flat floor): voxels in [band_min,
   // band_max) are what the robot can hit; the floor and overhangs above the robot are not.
-  double band_min = 0.05;
-  double band_max = 0.5;
+  double band_min{};
+  double band_max{};
   // Planar memory: the scans are level (the depth image reduced to a scan, or the ground
   // projection) and only the voxel layer at planar_height() is read; false = every layer of
   // the band (volumetric depth rays).
-  bool planar = true;
-  double prob_hit = 0.7;    // occupancy probability of a voxel a ray ends in
-  double prob_miss = 0.4;   // of a voxel a ray passes through
-  double clamp_min = 0.12;  // occupancy clamping, so that a moved or mis-seen obstacle clears
-  double clamp_max = 0.97;
-  double occupancy_threshold = 0.5;
-  double clearance_scale = 1.0;  // clearance (m) beyond the voxel boundary that scores -1
+  bool planar{};
+  double prob_hit{};    // occupancy probability of a voxel a ray ends in
+  double prob_miss{};   // of a voxel a ray passes through
+  double clamp_min{};  // occupancy clamping, so that a moved or mis-seen obstacle clears
+  double clamp_max{};
+  double occupancy_threshold{};
+  double clearance_scale{};  // clearance (m) beyond the voxel boundary that scores -1
   // Distances are computed up to this (m) and reported as this beyond: the distance
   // transform's work per changed voxel grows with its square.
-  double max_clearance = 0.5;
-  double window = 16.0;          // side of the square the distance transform covers, m
-  double field_radius = 3.0;     // half side of the square each snapshot covers, m
+  double max_clearance{};
+  double window{};          // side of the square the distance transform covers, m
+  double field_radius{};     // half side of the square each snapshot covers, m
 };
 
 // One frame's view of the memory: the metric signed score of the band-projected map on a grid

@@ -10,5 +10,5 @@ target_include_directories(saferpath_tsm_score_lookup PRIVATE $<TARGET_PROPERTY:
 saferpath_add_lane_sources(saferpath_tsm_score_lookup AVX2 score_lookup_avx2.cpp AVX512 score_lookup_avx512.cpp)
 
 saferpath_add_plugin(saferpath_mapper_tsm
-  SOURCES tsm_mapper.cpp free_space_classifier.cpp free_space_refinement.cpp signed_score.cpp tsm_score_field.cpp
+  SOURCES tsm_mapper.cpp tsm_parameters.cpp free_space_classifier.cpp free_space_refinement.cpp signed_score.cpp tsm_score_field.cpp
   LINK opencv_imgproc saferpath_tsm_score_lookup)

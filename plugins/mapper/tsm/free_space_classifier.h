@@ -8,15 +8,16 @@
 namespace saferpath::tsm {
 
 // Constants of the preliminary map; defaults are the official code's (docs/official-code.md §B.2).
+// No defaults here: the tsm schema holds them (tsm_parameters.h; classifier_defaults()).
 struct ClassifierSettings {
-  int blur_kernel = 5;            // Gaussian kernel side, odd, pixels
-  double blur_sigma = 0.0;        // pixels; 0 = derived from the kernel as OpenCV does (1.1 for 5)
-  int sobel_kernel = 3;           // 1, 3, 5 or 7
-  double row_weight_offset = 0.1;  // w(row) = offset + slope * row / H
-  double row_weight_slope = 0.9;
-  double threshold_factor = 1.0;  // tau = mean(w |g_y|) * factor
-  int bottom_rows = 1;            // rows at the image bottom forced traversable
-  double min_gradient = 1e-6;     // w |g_y| must also exceed this to be free (0 = official)
+  int blur_kernel{};            // Gaussian kernel side, odd, pixels
+  double blur_sigma{};        // pixels; 0 = derived from the kernel as OpenCV does (1.1 for 5)
+  int sobel_kernel{};           // 1, 3, 5 or 7
+  double row_weight_offset{};  // w(row) = offset + slope * row / H
+  double row_weight_slope{};
+  double threshold_factor{};  // tau = mean(w |g_y|) * factor
+  int bottom_rows{};            // rows at the image bottom forced traversable
+  double min_gradient{};     // w |g_y| must also exceed this to be free (0 = official)
 };
 
 // Labels each pixel of a disparity-like image (CV_32FC1, larger = nearer) as free (255) or

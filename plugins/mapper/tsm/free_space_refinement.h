@@ -11,22 +11,23 @@
 namespace saferpath::tsm {
 
 // Switches and constants of the refinement; each step can be turned off on its own.
+// No defaults here: the tsm schema holds them (tsm_parameters.h; refinement_defaults()).
 struct RefinementSettings {
-  bool enabled = true;
+  bool enabled{};
   // Side edges: a pixel whose horizontal disparity gradient dominates its vertical one
   // (|g_x| > |g_y|) and is strong (w |g_x| >= side_edge_factor * tau) is a depth
   // discontinuity at an obstacle's side, not floor: it becomes obstacle. 0 = off.
-  double side_edge_factor = 1.0;
+  double side_edge_factor{};
   // Top edges: a vertical gradient above jump_factor times the median |g_y| of the
   // preliminary free pixels is a depth jump (an obstacle's top edge), not floor slope: a
   // floor's disparity is (nearly) linear in the row, so its gradient is (nearly) constant.
   // 0 = off.
-  double jump_factor = 3.0;
+  double jump_factor{};
   // Free space must be 4-connected to the robot: to the free pixels of the bottom row.
-  bool connect_to_bottom = true;
+  bool connect_to_bottom{};
   // Obstacle components smaller than this fraction of the image area (noise specks) become
   // free. 0 = off.
-  double min_obstacle_fraction = 0.0005;
+  double min_obstacle_fraction{};
 };
 
 // Refines `free_mask` (CV_8UC1, 255 = free, as produced by `classifier` on the same frame)

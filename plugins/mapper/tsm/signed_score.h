@@ -6,17 +6,18 @@
 namespace saferpath::tsm {
 
 // How distances become scores.
+// No defaults here: the tsm schema holds them (tsm_parameters.h; score_defaults()).
 struct ScoreSettings {
   enum class Normalisation {
     kFrameMax,    // divide by the largest |score| of the frame (official)
     kFixedScale,  // divide by `distance_scale` pixels, then clip to [-1, 1]
   };
-  Normalisation normalisation = Normalisation::kFrameMax;
-  double distance_scale = 20.0;  // pixels, > 0 (kFixedScale)
+  Normalisation normalisation{};
+  double distance_scale{};  // pixels, > 0 (kFixedScale)
   // Pixels subtracted from every distance, so that bilinear interpolation crosses 0 exactly
   // midway between the last free and the first obstacle pixel centre. 0 = official (no pixel
   // is 0; the boundary pixels are +-1 / max).
-  double boundary_offset = 0.5;
+  double boundary_offset{};
 };
 
 // Computes the score image of a free-space mask. Thread-safety: one thread at a time per

@@ -12,7 +12,10 @@
 
 namespace saferpath::tsm {
 
-// What points without image data score.
+// What points without image data score. The member defaults are the field's own
+// (for fields built directly, as in tests): the tsm mapper sets every member from its schema
+// (out_of_view, below_view, floor_under_robot: true, which this struct's 0 near_floor_behind
+// does not assume).
 struct ViewPolicy {
   // Behind the camera, beside or above the image, or outside its field of view.
   double out_of_view_value = 1.0;
