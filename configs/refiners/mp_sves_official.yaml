@@ -5,7 +5,8 @@
 # SMOOTHNESS_WEIGHT 5, CONSTRAINT_PENALTY 100, COST_THRESHOLD -0.08).
 # Differences that remain on purpose: the scaling is in the robot frame (not world axes),
 # headings follow the scaled geometry, every tube point uses the same threshold, and the
-# softmax subtracts the minimum cost (docs/algorithms.md).
+# softmax subtracts the minimum cost (docs/algorithms.md). With verify: false every feasible
+# answer carries its unchecked claim, which the emergency indicator verifies itself.
 #   refiner: {extends: ../refiners/mp_sves_official.yaml}
 plugin: mp_sves
 particles: 1

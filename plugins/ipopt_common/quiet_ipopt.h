@@ -74,7 +74,8 @@ class Application {
   explicit Application(const Setup& setup);
 
   // Solves `problem` from its starting point under the process-wide lock, with the deadline
-  // now + max_solve_time once the lock is held.
+  // now + max_solve_time once the lock is held. `problem` must be owned by an Ipopt::SmartPtr
+  // (as Ipopt requires of every TNLP: it holds references during the solve).
   SolveResult solve(TimedTnlp& problem);
 
  private:
