@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "../support/file_text.h"
 #include "saferpath/config_error.h"
 #include "saferpath/config_node.h"
 #include "saferpath/config_validation.h"
@@ -26,13 +27,6 @@ namespace saferpath::experiment {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void write(const fs::path& p, const std::string& text) {
   std::ofstream out(p);
@@ -101,7 +95,7 @@ TEST_F(TempDir, DatasetHasTheUpstreamLayoutAndResumes) {
   const DatasetResult first = generate_dataset(spec, registry_, (dir_ / "data").string(), progress);
   EXPECT_EQ(first.written, 3);
   EXPECT_EQ(first.rejected, 0);
-  const nlohmann::json manifest = nlohmann::json::parse(read(dir_ / "data" / "manifest.json"));
+  const nlohmann::json manifest = nlohmann::json::parse(test::file_text(dir_ / "data" / "manifest.json"));
   EXPECT_EQ(manifest.at("format"), "visualnav-transformer");
   EXPECT_EQ(manifest.at("held_out"), nlohmann::json::array({"zigzag"}));
   EXPECT_DOUBLE_EQ(manifest.at("frame_rate").get<double>(), 2.0);
@@ -114,7 +108,7 @@ TEST_F(TempDir, DatasetHasTheUpstreamLayoutAndResumes) {
     const std::string name = t.at("name");
     names.insert(name);
     const fs::path folder = dir_ / "data" / name;
-    const nlohmann::json poses = nlohmann::json::parse(read(folder / "traj_data.json"));
+    const nlohmann::json poses = nlohmann::json::parse(test::file_text(folder / "traj_data.json"));
     const std::size_t n = poses.at("position").size();
     EXPECT_EQ(poses.at("yaw").size(), n);
     EXPECT_EQ(static_cast<std::size_t>(t.at("frames").get<int>()), n);
@@ -148,17 +142,17 @@ TEST_F(TempDir, DatasetHasTheUpstreamLayoutAndResumes) {
   // Every trajectory is in exactly one split.
   std::set<std::string> listed;
   for (const char* split : {"train", "test"}) {
-    std::istringstream lines(read(dir_ / "data" / "splits" / split / "traj_names.txt"));
+    std::istringstream lines(test::file_text(dir_ / "data" / "splits" / split / "traj_names.txt"));
     for (std::string line; std::getline(lines, line);) EXPECT_TRUE(listed.insert(line).second) << line;
   }
   EXPECT_EQ(listed, names);
 
   // A re-run keeps what is there and writes the same manifest.
-  const std::string before = read(dir_ / "data" / "manifest.json");
+  const std::string before = test::file_text(dir_ / "data" / "manifest.json");
   const DatasetResult again = generate_dataset(spec, registry_, (dir_ / "data").string(), progress);
   EXPECT_EQ(again.written, 0);
   EXPECT_EQ(again.resumed, 3);
-  EXPECT_EQ(read(dir_ / "data" / "manifest.json"), before);
+  EXPECT_EQ(test::file_text(dir_ / "data" / "manifest.json"), before);
   // Another configuration is refused.
   std::vector<std::string> other = small;
   other.push_back("seed=5");
@@ -209,12 +203,12 @@ TEST_F(TempDir, TopomapRecordingIsDeterministicAndSpacedByDistance) {
   EXPECT_LE(a.nodes, 26u);
   for (std::size_t i = 0; i < a.nodes; ++i) {
     const std::string image = std::to_string(i) + ".png";
-    EXPECT_EQ(read(dir_ / "a" / image), read(dir_ / "b" / image)) << image;
+    EXPECT_EQ(test::file_text(dir_ / "a" / image), test::file_text(dir_ / "b" / image)) << image;
     EXPECT_EQ(cv::imread((dir_ / "a" / image).string()).cols, 96);
   }
   EXPECT_FALSE(fs::exists(dir_ / "a" / (std::to_string(a.nodes) + ".png")));
-  const std::string odom = read(dir_ / "a" / "odom.csv");
-  EXPECT_EQ(odom, read(dir_ / "b" / "odom.csv"));
+  const std::string odom = test::file_text(dir_ / "a" / "odom.csv");
+  EXPECT_EQ(odom, test::file_text(dir_ / "b" / "odom.csv"));
   // Nodes: the start first, then at least `spacing` of travel apart (a straight line is the
   // shortest travel, so the straight-line gap is a lower bound only for the last node).
   std::istringstream lines(odom);
@@ -248,7 +242,7 @@ TEST_F(TempDir, TopomapRecordingIsDeterministicAndSpacedByDistance) {
 
 // The last node of a map, from its odom.csv.
 Point2 last_node(const fs::path& folder) {
-  std::istringstream lines(read(folder / "odom.csv"));
+  std::istringstream lines(test::file_text(folder / "odom.csv"));
   std::string line, last;
   while (std::getline(lines, line))
     if (!line.empty()) last = line;
@@ -341,7 +335,7 @@ TEST_F(TempDir, TheShippedSimTrainedGnmReachesTheGoalOfAFreeCorridorDeterministi
     o.figures = false;
     std::ostringstream ignored;
     run_experiment(doc, registry_, o, ignored);
-    records[run] = read(dir_ / ("run" + std::to_string(run)) / "trials.jsonl");
+    records[run] = test::file_text(dir_ / ("run" + std::to_string(run)) / "trials.jsonl");
   }
   const nlohmann::json r = nlohmann::json::parse(records[0]);
   EXPECT_TRUE(r.at("success").get<bool>()) << records[0];

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../support/file_text.h"
 #include "saferpath/config_error.h"
 #include "saferpath/experiment/paired_statistics.h"
 #include "saferpath/experiment/progress_line.h"
@@ -20,13 +21,6 @@ namespace saferpath::experiment {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class Runner : public ::testing::Test {
  protected:
@@ -62,7 +56,7 @@ TEST_F(Runner, SameSeedGivesIdenticalTrialsWithOneOrTwoJobs) {
   const ExperimentDocument doc = load({"trials=3"});
   run(doc, "one", 1);
   run(doc, "two", 2);
-  const std::string a = read(dir_ / "one" / "trials.jsonl"), b = read(dir_ / "two" / "trials.jsonl");
+  const std::string a = test::file_text(dir_ / "one" / "trials.jsonl"), b = test::file_text(dir_ / "two" / "trials.jsonl");
   EXPECT_FALSE(a.empty());
   EXPECT_EQ(a, b);
   // Paired trials: the baseline and SaferPath records of trial i share the trial seed.
@@ -81,7 +75,7 @@ TEST_F(Runner, SolverTimeLimitsDoNotChangeRecordsWithoutMeasuredLatency) {
   run(load({"trials=1", "methods.saferpath.pipeline.tracker.max_solve_time=1e-12",
             "methods.saferpath.pipeline.guidance.planning_time=1e-12"}),
       "tiny", 1);
-  EXPECT_EQ(read(dir_ / "default" / "trials.jsonl"), read(dir_ / "tiny" / "trials.jsonl"));
+  EXPECT_EQ(test::file_text(dir_ / "default" / "trials.jsonl"), test::file_text(dir_ / "tiny" / "trials.jsonl"));
 }
 
 TEST_F(Runner, AStandAloneTrialGivesTheRecordOfTheRunnersSharedWorld) {
@@ -89,7 +83,7 @@ TEST_F(Runner, AStandAloneTrialGivesTheRecordOfTheRunnersSharedWorld) {
   // methods; a trial run on its own builds everything itself and must give the same record.
   const ExperimentDocument doc = load({"trials=1"});
   run(doc, "run", 1);
-  std::istringstream lines(read(dir_ / "run" / "trials.jsonl"));
+  std::istringstream lines(test::file_text(dir_ / "run" / "trials.jsonl"));
   std::string baseline, saferpath;
   std::getline(lines, baseline);
   std::getline(lines, saferpath);
@@ -115,7 +109,7 @@ TEST_F(Runner, ResumedRunMatchesAnUninterruptedOne) {
   const RunResult r = run(doc, "resumed", 2, {}, true);
   EXPECT_EQ(r.trials_resumed, 4);
   EXPECT_EQ(r.trials_run, 2);
-  EXPECT_EQ(read(dir_ / "resumed" / "trials.jsonl"), read(dir_ / "full" / "trials.jsonl"));
+  EXPECT_EQ(test::file_text(dir_ / "resumed" / "trials.jsonl"), test::file_text(dir_ / "full" / "trials.jsonl"));
   // The same summary, except wall-time columns (compute time is not deterministic).
   const RunResult again = run(doc, "resumed", 1, {}, true);
   EXPECT_EQ(again.trials_run, 0);
@@ -144,7 +138,7 @@ TEST_F(Runner, TrialsCsvIsTheRecordsAsATableAndTheSummaryNamesTheOverrides) {
   const ExperimentDocument doc = load({"trials=2", "time_limit=65"});
   run(doc, "csv", 1);
   const std::vector<TrialRecord> records = read_trial_records((dir_ / "csv" / "trials.jsonl").string());
-  std::istringstream csv(read(dir_ / "csv" / "trials.csv"));
+  std::istringstream csv(test::file_text(dir_ / "csv" / "trials.csv"));
   std::string line;
   std::getline(csv, line);
   EXPECT_EQ(line, "trial,method,outcome,success,time_s,path_length_m,collisions,min_clearance_m,final_x_m,final_y_m,"
@@ -163,7 +157,7 @@ TEST_F(Runner, TrialsCsvIsTheRecordsAsATableAndTheSummaryNamesTheOverrides) {
     EXPECT_EQ(std::stoull(cells[14]), r.seed);
   }
   EXPECT_FALSE(std::getline(csv, line));
-  EXPECT_NE(read(dir_ / "csv" / "summary.md").find("Overrides applied to the experiment file: `--set trials=2` "
+  EXPECT_NE(test::file_text(dir_ / "csv" / "summary.md").find("Overrides applied to the experiment file: `--set trials=2` "
                                                    "`--set time_limit=65`"),
             std::string::npos);
 }
@@ -196,7 +190,7 @@ TEST_F(Runner, AResultsFolderConfigValidatesAndRerunsFromAnywhereAndTheManifestH
   o.plugin_libraries = {registry_.libraries().front().path};
   std::ostringstream ignored;
   run_experiment(doc, registry_, o, ignored);
-  const std::string config = read(dir_ / "first" / "config.yaml");
+  const std::string config = test::file_text(dir_ / "first" / "config.yaml");
   EXPECT_NE(config.find("plugin_paths: [" + fs::absolute(SAFERPATH_BUILD_PLUGIN_DIR).lexically_normal().string() + "]"),
             std::string::npos)
       << config;
@@ -208,9 +202,9 @@ TEST_F(Runner, AResultsFolderConfigValidatesAndRerunsFromAnywhereAndTheManifestH
   RunOptions o2 = o;
   o2.out_dir = (dir_ / "second").string();
   run_experiment(again, fresh, o2, ignored);
-  EXPECT_EQ(read(dir_ / "second" / "trials.jsonl"), read(dir_ / "first" / "trials.jsonl"));
+  EXPECT_EQ(test::file_text(dir_ / "second" / "trials.jsonl"), test::file_text(dir_ / "first" / "trials.jsonl"));
   // manifest.json: each plugin library with the SHA-256 of its bytes (64 hex digits).
-  const std::string manifest = read(dir_ / "first" / "manifest.json");
+  const std::string manifest = test::file_text(dir_ / "first" / "manifest.json");
   EXPECT_NE(manifest.find("\"path\": \"" + o.plugin_libraries[0] + "\""), std::string::npos) << manifest;
   const std::size_t at = manifest.find("\"sha256\": \"");
   ASSERT_NE(at, std::string::npos) << manifest;
@@ -242,7 +236,7 @@ TEST_F(Runner, AFolderAnotherRunHoldsIsRefused) {
 TEST_F(Runner, AResumeRefusesDuplicateRecordsAndTrialsPastTheOnesAskedFor) {
   const ExperimentDocument doc = load({"trials=2"});
   run(doc, "twice", 1);
-  const std::string lines = read(dir_ / "twice" / "trials.jsonl");
+  const std::string lines = test::file_text(dir_ / "twice" / "trials.jsonl");
   { std::ofstream(dir_ / "twice" / "trials.jsonl", std::ios::app) << lines.substr(0, lines.find('\n') + 1); }
   std::string e = error_of([&] { run(doc, "twice", 1, {}, true); });
   EXPECT_NE(e.find("holds trial 0 of method baseline twice (records 1 and 5)"), std::string::npos) << e;
@@ -281,7 +275,7 @@ TEST_F(Runner, AnInterruptedRunKeepsWhatFinishedAndItsResumeEqualsOneRun) {
     const RunResult resumed = run(doc, name, 2, {}, true);
     EXPECT_FALSE(resumed.interrupted);
     EXPECT_EQ(resumed.trials_resumed + resumed.trials_run, 12) << name;
-    EXPECT_EQ(read(trials), read(dir_ / "full" / "trials.jsonl")) << name;
+    EXPECT_EQ(test::file_text(trials), test::file_text(dir_ / "full" / "trials.jsonl")) << name;
   }
 }
 
@@ -306,10 +300,10 @@ TEST_F(Runner, CameraFrameFiguresAndVideoForTheChosenTrialsOnly) {
   }
   // Figures do not change the results.
   run(load({"trials=2", "time_limit=3"}), "plain", 2);
-  EXPECT_EQ(read(dir_ / "frames" / "trials.jsonl"), read(dir_ / "plain" / "trials.jsonl"));
+  EXPECT_EQ(test::file_text(dir_ / "frames" / "trials.jsonl"), test::file_text(dir_ / "plain" / "trials.jsonl"));
   // Every smoke corridor world is solvable, and the records and the table say so.
   for (const TrialRecord& t : read_trial_records((dir_ / "plain" / "trials.jsonl").string())) EXPECT_TRUE(t.solvable);
-  EXPECT_NE(read(dir_ / "plain" / "summary.md").find("Solvable: 2 of 2 trials"), std::string::npos);
+  EXPECT_NE(test::file_text(dir_ / "plain" / "summary.md").find("Solvable: 2 of 2 trials"), std::string::npos);
 }
 
 TEST_F(Runner, SuccessRules) {
@@ -431,7 +425,7 @@ TEST_F(Runner, SummaryPairsEveryMethodWithTheFirst) {
   EXPECT_EQ(r.summaries[1].success_test.only_first, only_first);
   EXPECT_EQ(r.summaries[1].success_test.only_second, only_second);
   EXPECT_DOUBLE_EQ(r.summaries[1].collision_difference.mean, difference / 2.0);
-  const std::string md = read(dir_ / "paired" / "summary.md");
+  const std::string md = test::file_text(dir_ / "paired" / "summary.md");
   EXPECT_NE(md.find("McNemar"), std::string::npos);
   EXPECT_NE(md.find("Seeds: evaluation (base 7)"), std::string::npos);
   int outcomes = 0;
@@ -507,7 +501,7 @@ TEST_F(Runner, TuningSeedsAreAnotherTrialSetAndNeverResumeAsEvaluation) {
   EXPECT_NE(tuning.spec.seed, evaluation.spec.seed);
   EXPECT_NE(trial_seed(tuning.spec.seed, 0), trial_seed(evaluation.spec.seed, 0));
   run(tuning, "t", 1);
-  EXPECT_NE(read(dir_ / "t" / "summary.md").find("Seeds: tuning"), std::string::npos);
+  EXPECT_NE(test::file_text(dir_ / "t" / "summary.md").find("Seeds: tuning"), std::string::npos);
   EXPECT_THROW(run(evaluation, "t", 1, {}, true), std::runtime_error);  // resume into the tuning folder
   // Equal seeds, or tuning without a tuning seed, are refused.
   EXPECT_THROW(load_experiment(file, {"tuning_seed=7", "seed=7"}, registry_), ConfigError);

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "../support/file_text.h"
 #include "saferpath/experiment/records.h"
 #include "saferpath/experiment/runner.h"
 #include "saferpath/experiment/shards.h"
@@ -16,13 +17,6 @@ namespace saferpath::experiment {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(Shards, KOfNIsParsedAndEverythingElseIsRefusedWithTheRule) {
   const Shard s = parse_shard("3/8");
@@ -114,26 +108,26 @@ TEST_F(Merge, ShardsHoldTheirUnitsAndMergeIntoTheRecordsOfOneRunByteForByte) {
   EXPECT_EQ(read_trial_records((dir / "shards" / "1" / "trials.jsonl").string()).size(), 3u);
   EXPECT_EQ(read_trial_records((dir / "shards" / "2" / "trials.jsonl").string()).size(), 3u);
   EXPECT_FALSE(fs::exists(dir / "shards" / "0" / "summary.md"));  // a part has no summary of its own
-  const nlohmann::json shard1 = nlohmann::json::parse(read(dir / "shards" / "1" / "manifest.json"));
+  const nlohmann::json shard1 = nlohmann::json::parse(test::file_text(dir / "shards" / "1" / "manifest.json"));
   EXPECT_EQ(shard1["shard"]["first_unit"], 2);
   EXPECT_EQ(shard1["shard"]["last_unit"], 5);
 
   const MergeResult r = merge(dir);
   EXPECT_EQ(r.shards, 3);
   EXPECT_EQ(r.units, 8u);
-  EXPECT_EQ(read(dir / "trials.jsonl"), read(root_ / "whole" / "trials.jsonl"));
-  EXPECT_EQ(read(dir / "trials.csv"), read(root_ / "whole" / "trials.csv"));
-  EXPECT_EQ(read(dir / "config.yaml"), read(root_ / "whole" / "config.yaml"));
+  EXPECT_EQ(test::file_text(dir / "trials.jsonl"), test::file_text(root_ / "whole" / "trials.jsonl"));
+  EXPECT_EQ(test::file_text(dir / "trials.csv"), test::file_text(root_ / "whole" / "trials.csv"));
+  EXPECT_EQ(test::file_text(dir / "config.yaml"), test::file_text(root_ / "whole" / "config.yaml"));
   EXPECT_TRUE(fs::exists(dir / "summary.md"));
   ASSERT_EQ(r.summaries.size(), 2u);
   EXPECT_EQ(r.summaries[1].trials, 4);
-  const nlohmann::json manifest = nlohmann::json::parse(read(dir / "manifest.json"));
+  const nlohmann::json manifest = nlohmann::json::parse(test::file_text(dir / "manifest.json"));
   EXPECT_EQ(manifest["merged_shards"].size(), 3u);
-  EXPECT_EQ(manifest["trial_seeds"], nlohmann::json::parse(read(root_ / "whole" / "manifest.json"))["trial_seeds"]);
+  EXPECT_EQ(manifest["trial_seeds"], nlohmann::json::parse(test::file_text(root_ / "whole" / "manifest.json"))["trial_seeds"]);
   // Merging again gives the same files (a merge job that ran twice).
-  const std::string first = read(dir / "trials.jsonl");
+  const std::string first = test::file_text(dir / "trials.jsonl");
   merge(dir);
-  EXPECT_EQ(read(dir / "trials.jsonl"), first);
+  EXPECT_EQ(test::file_text(dir / "trials.jsonl"), first);
 }
 
 TEST_F(Merge, AMissingOrUnfinishedShardIsNamedWithTheCommandThatRunsIt) {
@@ -151,7 +145,7 @@ TEST_F(Merge, AMissingOrUnfinishedShardIsNamedWithTheCommandThatRunsIt) {
 
   // A finished shard that lost a record.
   dir = copy("lost");
-  const std::string lines = read(dir / "shards" / "2" / "trials.jsonl");
+  const std::string lines = test::file_text(dir / "shards" / "2" / "trials.jsonl");
   std::ofstream(dir / "shards" / "2" / "trials.jsonl") << lines.substr(0, lines.rfind('\n', lines.size() - 2) + 1);
   e = merge_error(dir);
   EXPECT_NE(e.find("trial 3 of method saferpath (shard 2) is missing"), std::string::npos) << e;
@@ -159,7 +153,7 @@ TEST_F(Merge, AMissingOrUnfinishedShardIsNamedWithTheCommandThatRunsIt) {
 
 TEST_F(Merge, AUnitRecordedTwiceOrByTheWrongShardIsRefused) {
   fs::path dir = copy("twice");
-  std::string first_line = read(dir / "shards" / "0" / "trials.jsonl");
+  std::string first_line = test::file_text(dir / "shards" / "0" / "trials.jsonl");
   first_line = first_line.substr(0, first_line.find('\n') + 1);
   std::ofstream(dir / "shards" / "1" / "trials.jsonl", std::ios::app) << first_line;
   std::string e = merge_error(dir);
@@ -174,14 +168,14 @@ TEST_F(Merge, AUnitRecordedTwiceOrByTheWrongShardIsRefused) {
 
 TEST_F(Merge, ShardsOfAnotherConfigurationCountOrBuildAreRefused) {
   fs::path dir = copy("config");
-  const std::string config = read(dir / "shards" / "2" / "config.yaml");
+  const std::string config = test::file_text(dir / "shards" / "2" / "config.yaml");
   std::ofstream(dir / "shards" / "2" / "config.yaml") << std::string(config).replace(config.find("time_limit: 70.0"), 16, "time_limit: 71.0");
   std::string e = merge_error(dir);
   EXPECT_NE(e.find("shard 2 and shard 0 ran different configurations"), std::string::npos) << e;
   EXPECT_NE(e.find("'time_limit: 71.0' vs 'time_limit: 70.0'"), std::string::npos) << e;
 
   dir = copy("library");
-  nlohmann::json manifest = nlohmann::json::parse(read(dir / "shards" / "1" / "manifest.json"));
+  nlohmann::json manifest = nlohmann::json::parse(test::file_text(dir / "shards" / "1" / "manifest.json"));
   manifest["plugin_libraries"][0]["sha256"] = std::string(64, '0');
   std::ofstream(dir / "shards" / "1" / "manifest.json") << manifest.dump(2);
   e = merge_error(dir);
@@ -189,7 +183,7 @@ TEST_F(Merge, ShardsOfAnotherConfigurationCountOrBuildAreRefused) {
   EXPECT_NE(e.find(std::string(64, '0')), std::string::npos) << e;
 
   dir = copy("trials");
-  manifest = nlohmann::json::parse(read(dir / "shards" / "1" / "manifest.json"));
+  manifest = nlohmann::json::parse(test::file_text(dir / "shards" / "1" / "manifest.json"));
   manifest["trials"] = 5;
   std::ofstream(dir / "shards" / "1" / "manifest.json") << manifest.dump(2);
   e = merge_error(dir);
@@ -220,7 +214,7 @@ TEST_F(Merge, AnUnshardedFolderIsNotMergedIntoAndAShardRefusesAnotherPartitionsR
   const RunResult r = run(load(), again, Shard{1, 3}, true);
   EXPECT_EQ(r.trials_run, 0);
   EXPECT_EQ(r.trials_resumed, 3);
-  EXPECT_EQ(read(again / "shards" / "1" / "trials.jsonl"), read(root_ / "sharded" / "shards" / "1" / "trials.jsonl"));
+  EXPECT_EQ(test::file_text(again / "shards" / "1" / "trials.jsonl"), test::file_text(root_ / "sharded" / "shards" / "1" / "trials.jsonl"));
   EXPECT_TRUE(fs::exists(again / "shards" / "1" / "manifest.json"));
 }
 

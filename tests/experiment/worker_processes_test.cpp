@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "../support/file_text.h"
 #include "saferpath/experiment/runner.h"
 #include "worker_processes.h"
 
@@ -81,13 +82,6 @@ TEST(WorkerProcesses, AWorkerThatDiesIsReportedWithTheTaskAndSignal) {
   }
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(RunnerWorkers, ProcessesGiveTheRecordsOfThreads) {
   const fs::path dir = fs::temp_directory_path() / ("saferpath_workers_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -107,9 +101,9 @@ TEST(RunnerWorkers, ProcessesGiveTheRecordsOfThreads) {
   o.workers = Workers::kThreads;
   const RunResult t = run_experiment(doc, registry, o, ignored);
   EXPECT_EQ(p.trials_run, 6);
-  EXPECT_FALSE(read(dir / "threads" / "trials.jsonl").empty());
-  EXPECT_EQ(read(dir / "processes" / "trials.jsonl"), read(dir / "threads" / "trials.jsonl"));
-  EXPECT_EQ(read(dir / "processes" / "summary.md").size() > 0, true);
+  EXPECT_FALSE(test::file_text(dir / "threads" / "trials.jsonl").empty());
+  EXPECT_EQ(test::file_text(dir / "processes" / "trials.jsonl"), test::file_text(dir / "threads" / "trials.jsonl"));
+  EXPECT_EQ(test::file_text(dir / "processes" / "summary.md").size() > 0, true);
   // Camera-frame figures of the first trial are written by the workers too.
   EXPECT_TRUE(fs::exists(dir / "processes" / "frames" / "saferpath" / "trial_0"));
   fs::remove_all(dir);
