@@ -14,11 +14,7 @@ OdometryNavigator::OdometryNavigator(std::vector<Pose2> node_poses, OdometryNavi
   for (std::size_t i = 0; i < nodes_.size(); ++i)
     if (!is_finite(nodes_[i]))
       throw std::invalid_argument("odometry localisation: node " + std::to_string(i) + " has a non-finite pose");
-  const std::int64_t n = static_cast<std::int64_t>(nodes_.size());
-  if (settings_.goal_node < -1 || settings_.goal_node >= n)
-    throw std::invalid_argument("goal_node " + std::to_string(settings_.goal_node) + " is not -1 or a node in [0, " +
-                                std::to_string(n - 1) + "]");
-  goal_ = settings_.goal_node == -1 ? nodes_.size() - 1 : static_cast<std::size_t>(settings_.goal_node);
+  goal_ = resolve_goal_node(settings_.goal_node, nodes_.size());
   if (!std::isfinite(settings_.lookahead) || settings_.lookahead < 0.0)
     throw std::invalid_argument("odometry localisation: the subgoal lookahead must be finite and >= 0");
   if (!std::isfinite(settings_.metres_per_step) || !(settings_.metres_per_step > 0.0))

@@ -9,14 +9,18 @@ namespace saferpath::models {
 
 NodeDistanceModel::~NodeDistanceModel() = default;
 
+std::size_t resolve_goal_node(std::int64_t goal_node, std::size_t node_count) {
+  const std::int64_t n = static_cast<std::int64_t>(node_count);
+  if (goal_node < -1 || goal_node >= n)
+    throw std::invalid_argument("goal_node " + std::to_string(goal_node) + " is not -1 or a node in [0, " +
+                                std::to_string(n - 1) + "]");
+  return goal_node == -1 ? node_count - 1 : static_cast<std::size_t>(goal_node);
+}
+
 TopomapNavigator::TopomapNavigator(std::size_t node_count, TopomapSettings settings, SubgoalRule rule)
     : node_count_(node_count), settings_(settings), rule_(rule) {
   if (node_count_ == 0) throw std::invalid_argument("the topological map has no nodes");
-  const std::int64_t n = static_cast<std::int64_t>(node_count_);
-  if (settings_.goal_node < -1 || settings_.goal_node >= n)
-    throw std::invalid_argument("goal_node " + std::to_string(settings_.goal_node) + " is not -1 or a node in [0, " +
-                                std::to_string(n - 1) + "]");
-  goal_ = settings_.goal_node == -1 ? node_count_ - 1 : static_cast<std::size_t>(settings_.goal_node);
+  goal_ = resolve_goal_node(settings_.goal_node, node_count_);
 }
 
 TopomapStep TopomapNavigator::step(NodeDistanceModel& model) {

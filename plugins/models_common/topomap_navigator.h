@@ -86,6 +86,10 @@ struct TopomapStep {
   bool goal_reached = false;        // closest == goal node
 };
 
+// The node `goal_node` names in a map of `node_count` nodes (-1 = the last), for every navigator.
+// Throws std::invalid_argument when it is neither -1 nor in [0, node_count).
+std::size_t resolve_goal_node(std::int64_t goal_node, std::size_t node_count);
+
 // The upstream state machine: starts at node 0; each step searches the window around the
 // closest node, updates it and picks the subgoal. Not thread-safe.
 class TopomapNavigator {
