@@ -35,6 +35,13 @@
 
 namespace saferpath {
 
+// `schema`'s block with no keys, validated: every parameter at its default. For schemas without
+// plugin parameters (there is no registry to resolve them). Throws ConfigError when a parameter
+// is required.
+inline Parameters default_parameters(const ParameterSchema& schema) {
+  return ParameterValidator(nullptr).validate_or_throw(ConfigNode::map({}), schema);
+}
+
 template <class Settings>
 class BoundParameters {
  public:
@@ -125,8 +132,7 @@ class BoundParameters {
   }
   // Every bound field at its schema default (a block with no keys).
   Settings defaults(Settings base = Settings{}) const {
-    const Parameters empty = ParameterValidator(nullptr).validate_or_throw(ConfigNode::map({}), schema_);
-    return read(empty, std::move(base));
+    return read(default_parameters(schema_), std::move(base));
   }
 
  private:

@@ -1,7 +1,5 @@
 #include "route_parameters.h"
 
-#include "saferpath/config_validation.h"
-
 namespace saferpath::route {
 
 const BoundParameters<PlannerSettings>& planner_parameters() {
@@ -46,9 +44,7 @@ PlannerSettings planner_settings(const Parameters& p, const RobotDescription& ro
 }
 
 PlannerSettings planner_defaults() {
-  return planner_settings(
-      ParameterValidator(nullptr).validate_or_throw(ConfigNode::map({}), planner_parameters().schema()),
-      RobotDescription{}, TimeLimits::kBudgetsOnly);
+  return planner_settings(default_parameters(planner_parameters().schema()), RobotDescription{}, TimeLimits::kBudgetsOnly);
 }
 
 }  // namespace saferpath::route

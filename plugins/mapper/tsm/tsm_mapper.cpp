@@ -26,15 +26,7 @@ class TsmMapper final : public TraversabilityMapper {
   static ParameterSchema schema() { return tsm::tsm_parameters().schema(); }
 
   TsmMapper(const Parameters& p, const PluginContext& context)
-      : depth_(context.create<DepthEstimator>(p.get_plugin("depth"), "depth")),
-        camera_(context.robot->camera),
-        map_width_(static_cast<int>(p.get_int("map_width"))),
-        map_height_(static_cast<int>(p.get_int("map_height"))),
-        classifier_(tsm::tsm_parameters().read(p).classifier),
-        refinement_(tsm::tsm_parameters().read(p).refinement),
-        signed_score_(tsm::tsm_parameters().read(p).score),
-        policy_(view_policy(p, *context.robot)),
-        logger_(context.logger) {}
+      : TsmMapper(p, context, tsm::tsm_parameters().read(p)) {}
 
   std::shared_ptr<const ScoreField> map(const Observation& observation) override {
     const cv::Mat disparity = depth_->estimate(observation);
@@ -58,6 +50,17 @@ class TsmMapper final : public TraversabilityMapper {
   }
 
  private:
+  TsmMapper(const Parameters& p, const PluginContext& context, const tsm::TsmSettings& stages)
+      : depth_(context.create<DepthEstimator>(p.get_plugin("depth"), "depth")),
+        camera_(context.robot->camera),
+        map_width_(static_cast<int>(p.get_int("map_width"))),
+        map_height_(static_cast<int>(p.get_int("map_height"))),
+        classifier_(stages.classifier),
+        refinement_(stages.refinement),
+        signed_score_(stages.score),
+        policy_(view_policy(p, *context.robot)),
+        logger_(context.logger) {}
+
   static tsm::ViewPolicy view_policy(const Parameters& p, const RobotDescription& robot) {
     tsm::ViewPolicy v;
     const std::string& mode = p.get_enum("out_of_view");

@@ -1,7 +1,5 @@
 #include "objective_parameters.h"
 
-#include "saferpath/config_validation.h"
-
 namespace saferpath::refiner {
 
 void add_tube_parameters(ParameterSchema& s) {
@@ -88,9 +86,7 @@ ScalingObjectiveSettings scaling_objective_settings(const Parameters& p, const R
 }
 
 ScalingObjectiveSettings scaling_objective_defaults(const RobotDescription& robot) {
-  const Parameters defaults =
-      ParameterValidator(nullptr).validate_or_throw(ConfigNode::map({}), scaling_objective_parameters().schema());
-  return scaling_objective_settings(defaults, robot);
+  return scaling_objective_settings(default_parameters(scaling_objective_parameters().schema()), robot);
 }
 
 }  // namespace saferpath::refiner

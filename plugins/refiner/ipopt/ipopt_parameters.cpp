@@ -1,7 +1,6 @@
 #include "ipopt_parameters.h"
 
 #include "objective_parameters.h"
-#include "saferpath/config_validation.h"
 #include "saferpath/solve_time_limit.h"
 
 namespace saferpath::refiner {
@@ -44,8 +43,7 @@ SafetyNlpSettings safety_nlp_settings(const Parameters& p, const RobotDescriptio
 }
 
 SafetyNlpSettings ipopt_defaults(const RobotDescription& robot) {
-  return safety_nlp_settings(ParameterValidator(nullptr).validate_or_throw(ConfigNode::map({}), ipopt_parameters().schema()),
-                             robot);
+  return safety_nlp_settings(default_parameters(ipopt_parameters().schema()), robot);
 }
 
 }  // namespace saferpath::refiner

@@ -72,7 +72,7 @@ struct SvesResult {
   bool feasible = false;
   Eigen::Vector2d best{1.0, 1.0};        // best feasible candidate, or lowest-cost one if none
   double cost = 0.0;
-  std::vector<SvesCandidate> feasible_candidates;  // best first, at most keep_feasible
+  std::vector<SvesCandidate> feasible_candidates;  // best first, at most verify_candidates
   std::vector<SvesParticle> particles;   // final distributions
   int iterations = 0;
   std::int64_t evaluations = 0;          // objective calls

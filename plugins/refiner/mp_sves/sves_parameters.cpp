@@ -1,7 +1,6 @@
 #include "sves_parameters.h"
 
 #include "objective_parameters.h"
-#include "saferpath/config_validation.h"
 
 namespace saferpath::refiner {
 
@@ -59,7 +58,7 @@ SvesSettings sves_settings(const Parameters& p) {
 SvesSettings sves_defaults() {
   ParameterSchema schema = sves_parameters().schema();
   schema.append(scaling_objective_parameters().schema());
-  return sves_settings(ParameterValidator(nullptr).validate_or_throw(ConfigNode::map({}), schema));
+  return sves_settings(default_parameters(schema));
 }
 
 }  // namespace saferpath::refiner
