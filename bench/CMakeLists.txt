@@ -58,3 +58,10 @@ saferpath_add_benchmark(bench_octomap SOURCES octomap_bench.cpp LINK saferpath_o
 saferpath_add_benchmark(bench_deployed_frame SOURCES deployed_frame_bench.cpp
   DEPENDS saferpath_guidance_nomad saferpath_mapper_tsm saferpath_depth_depth_anything_v2 saferpath_refiner_mp_sves
           saferpath_supervisor_emergency_indicator saferpath_tracker_mpc)
+
+# saferpath_ros end to end on a real rosmaster: image arrival to the first command (ROS builds).
+if(SAFERPATH_ROS_FOUND)
+  saferpath_add_benchmark(bench_ros_latency SOURCES ros_latency_bench.cpp ${PROJECT_SOURCE_DIR}/tests/ros/ros_processes.cpp
+    LINK saferpath_ros_support opencv_imgcodecs opencv_imgproc DEPENDS saferpath_ros saferpath_plugins)
+  target_compile_definitions(bench_ros_latency PRIVATE SAFERPATH_BUILD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+endif()

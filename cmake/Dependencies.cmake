@@ -67,3 +67,52 @@ if(SAFERPATH_WITH_TORCH AND Torch_FOUND)
 else()
   message(STATUS "SaferPath: no libtorch (libtorch-dev): the torch inference back end is not built")
 endif()
+
+# ROS 1 (optional): the saferpath_ros node, the simulator node and `replay --bag` /
+# `topomap from-bag` (framework/ros, docs/ros.md). Debian 12: libroscpp-dev libsensor-msgs-dev
+# libnav-msgs-dev libgeometry-msgs-dev librosbag-dev, installed by scripts/install-deps. Debian's
+# ROS 1 ships no usable CMake or pkg-config files (the .pc files require packages that are not
+# installed, such as message_runtime and pluginlib), so the libraries are found by name here.
+# rosbag/bag.h includes pluginlib, which on Debian 12 is the ROS 2 (ament) package: its headers
+# and those it includes (class_loader, rcpputils, rcutils, ament_index_cpp) sit one folder deeper,
+# /usr/include/<name>/<name>/..., so those folders go on the include path.
+option(SAFERPATH_WITH_ROS "Build the ROS 1 node and the rosbag tools when roscpp and rosbag are found" ON)
+set(SAFERPATH_ROS_FOUND OFF)
+if(SAFERPATH_WITH_ROS)
+  find_path(SAFERPATH_ROS_INCLUDE_DIR ros/ros.h)
+  find_path(SAFERPATH_ROSBAG_INCLUDE_DIR rosbag/bag.h)
+  set(_saferpath_ros_libraries roscpp roscpp_serialization rostime cpp_common rosconsole xmlrpcpp rosbag_storage
+      roslz4 console_bridge boost_system boost_filesystem boost_thread)
+  set(_saferpath_ros_missing "")
+  set(_saferpath_ros_paths "")
+  foreach(_lib IN LISTS _saferpath_ros_libraries)
+    find_library(SAFERPATH_ROS_LIB_${_lib} ${_lib})
+    if(SAFERPATH_ROS_LIB_${_lib})
+      list(APPEND _saferpath_ros_paths ${SAFERPATH_ROS_LIB_${_lib}})
+    else()
+      list(APPEND _saferpath_ros_missing ${_lib})
+    endif()
+  endforeach()
+  set(_saferpath_ament_includes "")
+  foreach(_pkg pluginlib class_loader rcpputils rcutils ament_index_cpp)
+    if(EXISTS /usr/include/${_pkg}/${_pkg})
+      list(APPEND _saferpath_ament_includes /usr/include/${_pkg})
+    endif()
+  endforeach()
+  foreach(_header sensor_msgs/Image.h nav_msgs/Odometry.h geometry_msgs/Twist.h nav_msgs/Path.h)
+    find_file(SAFERPATH_ROS_HEADER_${_header} ${_header} PATHS ${SAFERPATH_ROS_INCLUDE_DIR} NO_DEFAULT_PATH)
+    if(NOT SAFERPATH_ROS_HEADER_${_header})
+      list(APPEND _saferpath_ros_missing ${_header})
+    endif()
+  endforeach()
+  if(SAFERPATH_ROS_INCLUDE_DIR AND SAFERPATH_ROSBAG_INCLUDE_DIR AND NOT _saferpath_ros_missing)
+    set(SAFERPATH_ROS_FOUND ON)
+    add_library(saferpath_ros1 INTERFACE)
+    target_include_directories(saferpath_ros1 SYSTEM INTERFACE ${SAFERPATH_ROS_INCLUDE_DIR} ${_saferpath_ament_includes})
+    target_link_libraries(saferpath_ros1 INTERFACE ${_saferpath_ros_paths})
+    message(STATUS "SaferPath: ROS 1 (roscpp, rosbag) found: saferpath_ros, saferpath_sim_ros and the bag tools are built")
+  else()
+    message(STATUS "SaferPath: no ROS 1 (missing: ${_saferpath_ros_missing}; Debian: libroscpp-dev librosbag-dev "
+                   "libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev): the ROS node and bag tools are not built")
+  endif()
+endif()

@@ -25,6 +25,7 @@ add_library(saferpath_core SHARED
   src/solve_time_limit.cpp
   src/random.cpp
   src/robot_description.cpp
+  src/ros_node_settings.cpp
   src/score_field.cpp
   src/stage_timings.cpp
   src/trajectory.cpp
@@ -56,4 +57,7 @@ target_compile_features(saferpath_core PUBLIC cxx_std_17)
 
 add_subdirectory(sim)
 add_subdirectory(experiment)
+if(SAFERPATH_ROS_FOUND)
+  add_subdirectory(ros)  # before cli: `replay --bag` and `topomap from-bag` use its bag reading
+endif()
 add_subdirectory(cli)

@@ -153,3 +153,18 @@ saferpath_add_test(octomap_mapper_tests LABELS core SOURCES plugins/octomap_mapp
 target_include_directories(octomap_mapper_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/mapper/octomap)
 add_dependencies(octomap_mapper_tests saferpath_mapper_octomap saferpath_mapper_tsm saferpath_mapper_none
                  saferpath_depth_sim_depth)
+
+# ROS 1: the node and the simulator node on a real rosmaster (a fresh one per test process, on a
+# free loopback port), and the bag tools on bags written with the rosbag API (docs/ros.md, "Tests").
+if(SAFERPATH_ROS_FOUND)
+  saferpath_add_test(ros_node_tests LABELS ros SOURCES ros/ros_node_test.cpp ros/ros_processes.cpp
+                     LINK saferpath_ros_support opencv_imgcodecs)
+  target_compile_definitions(ros_node_tests PRIVATE SAFERPATH_BUILD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  add_dependencies(ros_node_tests saferpath_ros saferpath_sim_ros saferpath_plugins)
+  saferpath_add_test(ros_bag_tests LABELS ros SOURCES ros/bag_tools_test.cpp ros/message_conversion_test.cpp
+                     LINK saferpath_ros_support opencv_imgcodecs opencv_imgproc)
+  add_dependencies(ros_bag_tests saferpath saferpath_plugins)
+  add_test(NAME ros.launch_files_resolve
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/launch_files_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(ros.launch_files_resolve PROPERTIES LABELS ros TIMEOUT 120)
+endif()

@@ -16,6 +16,7 @@ int dry_run(const Arguments& args);
 int run(const Arguments& args);
 int replay(const Arguments& args);
 int topomap_record(const Arguments& args);
+int topomap_from_bag(const Arguments& args);
 int dataset_generate(const Arguments& args);
 int merge(const Arguments& args);
 int slurm(const Arguments& args);

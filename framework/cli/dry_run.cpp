@@ -57,7 +57,7 @@ int dry_run(const Arguments& args) {
                 f.refinement.status.empty() ? "-" : (f.refinement.feasible ? "feasible" : "infeasible"),
                 to_string(f.decision.action), first.v, first.omega, f.decision.reason.c_str());
   }
-  const StageTimings& t = pipeline.timings();
+  const StageTimings t = pipeline.timings();
   std::printf("stage wall time (median / p99, ms):");
   for (std::size_t s = 0; s < kPipelineStageCount; ++s) {
     const auto stage = static_cast<PipelineStage>(s);

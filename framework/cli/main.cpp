@@ -30,10 +30,13 @@ commands:
   slurm EXPERIMENT --shards N --out DIR [--partition P] [--time T] [--cpus C] [--mem M] [--account A] [--qos Q]
         [--setup LINE ...] [--sbatch-option OPT ...] [--seeds S] [--trials N] [--set k=v ...] [--dry-run] [--wait]
                                     write a Slurm array job of N shards and a dependent merge job; submit them
-  replay FILE --images DIR [--odom CSV] [--out DIR] [--video] [--strict] [--frame-rate HZ] [--control-rate HZ] [--set k=v ...]
+  replay FILE (--images DIR [--odom CSV] | --bag FILE --image-topic T [--odom-topic O]) [--out DIR] [--video] [--strict]
+         [--frame-rate HZ] [--control-rate HZ] [--set k=v ...]
                                     run a pipeline over recorded frames; write overlay images (and a video)
   topomap record EXPERIMENT --out DIR [--trial I] [--seeds evaluation|tuning] [--set k=v ...]
                                     record trial I's topological map on the prior layer (the experiment's topomap: recorder)
+  topomap from-bag BAG --image-topic T --out DIR [--dt S] [--odom-topic O]
+                                    a topological map from a recorded drive: one image every S seconds (ROS 1 builds)
   dataset generate CONFIG --out DIR [--trajectories N] [--set k=v ...]
                                     write a training dataset (visualnav-transformer layout) from procedural worlds
   --version                         print the version
@@ -78,10 +81,14 @@ int run(const std::vector<std::string>& words) {
                                   "--account", "--qos", "--setup", "--sbatch-option"},
                                  {"--dry-run", "--wait"}));
   if (command == "replay")
-    return replay(parse_arguments(rest(1), {"--set", "--images", "--odom", "--out", "--frame-rate", "--control-rate"},
+    return replay(parse_arguments(rest(1),
+                                  {"--set", "--images", "--odom", "--bag", "--image-topic", "--odom-topic", "--out",
+                                   "--frame-rate", "--control-rate"},
                                   {"--video", "--strict"}));
   if (command == "topomap" && sub == "record")
     return topomap_record(parse_arguments(rest(2), {"--set", "--trial", "--out", "--seeds"}, {}));
+  if (command == "topomap" && sub == "from-bag")
+    return topomap_from_bag(parse_arguments(rest(2), {"--image-topic", "--odom-topic", "--dt", "--out"}, {}));
   if (command == "dataset" && sub == "generate")
     return dataset_generate(parse_arguments(rest(2), {"--set", "--out", "--trajectories"}, {}));
   if (command == "dry-run")

@@ -1,9 +1,10 @@
-// saferpath replay PIPELINE.yaml --images DIR: runs a pipeline over recorded camera frames and
-// writes what it saw and decided as overlay images (and optionally a video) — how a robot's
-// recording is checked offline. See docs/cli.md.
+// saferpath replay PIPELINE.yaml --images DIR | --bag FILE --image-topic T: runs a pipeline over
+// recorded camera frames and writes what it saw and decided as overlay images (and optionally a
+// video) — how a robot's recording is checked offline. See docs/cli.md and docs/ros.md.
 //
 // Robot states: with --odom, row k of the CSV is the state at frame k (its time is the capture
-// time). Without it, frame k is taken at k / --frame-rate and the pose is dead-reckoned from the
+// time); with --odom-topic, the bag's odometry interpolated at each frame's stamp. Without
+// either, frame k is taken at k / --frame-rate and the pose is dead-reckoned from the
 // pipeline's own commands (a unicycle at --control-rate, as dry-run does), so the tracker sees
 // the velocities it commanded.
 #include <algorithm>
@@ -19,7 +20,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
-#include "replay_inputs.h"
+#include "replay_sources.h"
 #include "saferpath/frame_overlay.h"
 #include "saferpath/pipeline.h"
 #include "saferpath/pipeline_document.h"
@@ -30,19 +31,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The frame as the pipeline wants it: RGB at the camera's resolution. Throws
-// std::runtime_error naming the file when it cannot be read or decoded (also when its header
-// claims more pixels than OpenCV decodes).
-cv::Mat load_frame(const std::string& path, const CameraModel& camera, Logger& logger, bool& warned) {
-  cv::Mat bgr;
-  try {
-    bgr = cv::imread(path, cv::IMREAD_COLOR);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error("cannot decode the image " + path + " (OpenCV refused it: " + e.err + ")");
-  }
-  if (bgr.empty()) throw std::runtime_error("cannot read the image " + path);
-  cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+// The frame as the pipeline wants it: RGB at the camera's resolution.
+cv::Mat at_camera_resolution(cv::Mat rgb, const CameraModel& camera, Logger& logger, bool& warned) {
   const cv::Size size(camera.width(), camera.height());
   if (rgb.size() != size) {
     if (!warned)
@@ -54,11 +44,11 @@ cv::Mat load_frame(const std::string& path, const CameraModel& camera, Logger& l
   return rgb;
 }
 
-// What replay shows for a frame it could not read: a grey image saying so.
-cv::Mat unreadable_overlay(const CameraModel& camera, const std::string& file) {
+// What replay shows for a frame it could not plan: a grey image saying so.
+cv::Mat unreadable_overlay(const CameraModel& camera, const ReplayFrame& frame) {
   cv::Mat image(std::max(camera.height(), 120), std::max(camera.width(), 320), CV_8UC3, cv::Scalar(90, 90, 90));
-  cv::putText(image, "unreadable frame: stop", {8, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1);
-  cv::putText(image, fs::path(file).filename().string(), {8, 50}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1);
+  cv::putText(image, frame.error_title + ": stop", {8, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1);
+  cv::putText(image, frame.name, {8, 50}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1);
   return image;
 }
 
@@ -66,17 +56,14 @@ cv::Mat unreadable_overlay(const CameraModel& camera, const std::string& file) {
 
 int replay(const Arguments& args) {
   if (args.positional.size() != 1) throw UsageError("replay takes one PIPELINE file");
-  if (!args.has("--images")) throw UsageError("replay needs --images DIR (the recorded frames)");
-  const FrameList listed = list_frames(args.value("--images"));
-  const std::vector<std::string>& frames = listed.frames;
+  if (args.has("--images") == args.has("--bag"))
+    throw UsageError("replay needs --images DIR (the recorded frames) or --bag FILE --image-topic TOPIC, not both");
+  if (args.has("--images") && (args.has("--image-topic") || args.has("--odom-topic")))
+    throw UsageError("--image-topic and --odom-topic go with --bag; a folder takes --odom CSV");
+  if (args.has("--bag") && args.has("--odom")) throw UsageError("--odom CSV goes with --images; a bag takes --odom-topic");
+  const std::unique_ptr<ReplaySource> source = args.has("--bag") ? bag_source(args) : folder_source(args);
   const bool strict = args.has("--strict");
-  std::vector<RobotState> odometry;
-  if (args.has("--odom")) {
-    odometry = read_odometry_csv(args.value("--odom"));
-    if (odometry.size() != frames.size())
-      throw UsageError("--odom " + args.value("--odom") + " has " + std::to_string(odometry.size()) + " rows for " +
-                       std::to_string(frames.size()) + " images; give one row per image, in the images' order");
-  }
+  const bool odometry = source->has_odometry();
   const LoopRates rates = loop_rates(args);
   const double frame_rate = rates.frame_rate, control_rate = rates.control_rate;
 
@@ -95,52 +82,54 @@ int replay(const Arguments& args) {
   const auto& names = pipeline.plugin_names();
   std::printf("replay: %zu frames from %s; pipeline guidance=%s mapper=%s refiner=%s supervisor=%s tracker=%s; "
               "states from %s\n",
-              frames.size(), args.value("--images").c_str(), names[0].c_str(), names[1].c_str(), names[2].c_str(),
-              names[3].c_str(), names[4].c_str(), odometry.empty() ? "the pipeline's own commands" : "--odom");
+              source->size(), source->description().c_str(), names[0].c_str(), names[1].c_str(), names[2].c_str(),
+              names[3].c_str(), names[4].c_str(),
+              !odometry ? "the pipeline's own commands" : args.has("--bag") ? "--odom-topic" : "--odom");
 
   RobotState state;
   const long ticks_per_frame = std::max(1L, static_cast<long>(std::lround(control_rate / frame_rate)));
   const double control_dt = 1.0 / (frame_rate * static_cast<double>(ticks_per_frame));
   bool warned = false;
   int failures = 0, unreadable = 0;
-  for (const std::string& s : listed.skipped) {
+  const std::vector<std::string> skipped = source->skipped();
+  for (const std::string& s : skipped) {
     if (strict) throw std::runtime_error("--strict: " + s);
     log.warn("skipped ", s);
   }
   cv::Size video_size;
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    if (!odometry.empty()) state = odometry[k];
+  ReplayFrame frame;
+  for (std::size_t k = 0; source->next(frame); ++k) {
+    if (frame.has_state) state = frame.state;
     Observation obs;
     obs.sequence = k;
-    obs.time = odometry.empty() ? static_cast<double>(k) / frame_rate : state.time;
+    obs.time = odometry ? state.time : static_cast<double>(k) / frame_rate;
     state.time = obs.time;
-    try {
-      obs.rgb = load_frame(frames[k], robot.camera, log, warned);
-    } catch (const std::runtime_error& e) {
-      if (strict) throw std::runtime_error(std::string("--strict: ") + e.what());
+    if (!frame.error.empty()) {
+      if (strict) throw std::runtime_error("--strict: " + frame.error);
       // A safe stop for this frame: no command but zero, the reason in the log and frames.csv.
       ++unreadable;
-      log.warn("frame ", k, ": ", e.what(), "; stopping for this frame (--strict makes this an error)");
+      log.warn("frame ", k, ": ", frame.error, "; stopping for this frame (--strict makes this an error)");
       char name[32];
       std::snprintf(name, sizeof(name), "frame_%05zu.png", k);
-      cv::Mat overlay = unreadable_overlay(robot.camera, frames[k]);
+      cv::Mat overlay = unreadable_overlay(robot.camera, frame);
       if (video_size.area() > 0) cv::resize(overlay, overlay, video_size);
       if (!cv::imwrite((out / name).string(), overlay)) throw std::runtime_error("cannot write " + (out / name).string());
       if (video) video->write(overlay);
-      std::string reason = e.what();
+      std::string reason = frame.error;
       std::replace(reason.begin(), reason.end(), '"', '\'');
-      csv << k << "," << fs::path(frames[k]).filename().string() << "," << obs.time << "," << state.pose.x << ","
-          << state.pose.y << "," << state.pose.theta << ",unreadable,0,0,0,-,stop,0,0,0,0,0,0,\"" << reason << "\"\n";
-      std::printf("frame %zu %s t=%.2fs unreadable: decision=stop cmd=(0.000 m/s, 0.000 rad/s)\n", k,
-                  fs::path(frames[k]).filename().c_str(), obs.time);
-      if (odometry.empty()) state.v = state.omega = 0.0;  // stopped: the pose stays
+      csv << k << "," << frame.name << "," << obs.time << "," << state.pose.x << "," << state.pose.y << ","
+          << state.pose.theta << ",unreadable,0,0,0,-,stop,0,0,0,0,0,0,\"" << reason << "\"\n";
+      std::printf("frame %zu %s t=%.2fs %s: decision=stop cmd=(0.000 m/s, 0.000 rad/s)\n", k, frame.name.c_str(),
+                  obs.time, frame.error_title.c_str());
+      if (!odometry) state.v = state.omega = 0.0;  // stopped: the pose stays
       continue;
     }
+    obs.rgb = at_camera_resolution(frame.rgb, robot.camera, log, warned);
     obs.state = state;
     const FrameReport& f = pipeline.on_frame(obs);
     failures += f.stage_failed ? 1 : 0;
     const ControlReport c = pipeline.on_control(state);
-    if (odometry.empty()) {
+    if (!odometry) {
       RobotState s = step_unicycle(state, c.command, robot, control_dt);
       for (long t = 1; t < ticks_per_frame; ++t) s = step_unicycle(s, pipeline.on_control(s).command, robot, control_dt);
       state = s;
@@ -163,18 +152,18 @@ int replay(const Arguments& args) {
     const std::string refinement = f.refinement.status.empty() ? "-" : (f.refinement.feasible ? "feasible" : "infeasible");
     std::string reason = f.decision.reason;
     std::replace(reason.begin(), reason.end(), '"', '\'');
-    csv << k << "," << fs::path(frames[k]).filename().string() << "," << obs.time << "," << obs.state.pose.x << ","
+    csv << k << "," << frame.name << "," << obs.time << "," << obs.state.pose.x << ","
         << obs.state.pose.y << "," << obs.state.pose.theta << "," << to_string(f.guidance.status) << ","
         << f.guidance.samples.size() << "," << f.guidance.chosen_sample << "," << (f.guidance.goal_reached ? 1 : 0)
         << "," << refinement << "," << to_string(f.decision.action) << "," << c.command.v << "," << c.command.omega;
     for (std::size_t s = 0; s < 4; ++s) csv << "," << 1e3 * f.seconds[s];
     csv << ",\"" << reason << "\"\n";
     std::printf("frame %zu %s t=%.2fs guidance=%s/%zu poses refinement=%s decision=%s cmd=(%.3f m/s, %.3f rad/s) [%s]\n",
-                k, fs::path(frames[k]).filename().c_str(), obs.time, to_string(f.guidance.status),
+                k, frame.name.c_str(), obs.time, to_string(f.guidance.status),
                 f.guidance.trajectory.size(), refinement.c_str(), to_string(f.decision.action), c.command.v,
                 c.command.omega, f.decision.reason.c_str());
   }
-  const StageTimings& t = pipeline.timings();
+  const StageTimings t = pipeline.timings();
   std::printf("stage wall time (median / p99, ms):");
   for (std::size_t s = 0; s < kPipelineStageCount; ++s) {
     const auto stage = static_cast<PipelineStage>(s);
@@ -182,7 +171,7 @@ int replay(const Arguments& args) {
   }
   std::printf("\n%d frame(s) with a failed stage, %d unreadable frame(s) (stopped), %zu skipped entr%s; wrote %s "
               "(frame_*.png, frames.csv%s)\n",
-              failures, unreadable, listed.skipped.size(), listed.skipped.size() == 1 ? "y" : "ies",
+              failures, unreadable, skipped.size(), skipped.size() == 1 ? "y" : "ies",
               out.string().c_str(), video ? ", replay.avi" : "");
   return with_load_failures(registry, kExitOk);
 }

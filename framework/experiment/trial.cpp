@@ -189,12 +189,13 @@ TrialResult run_trial(const ExperimentSpec& spec, std::size_t method_index, int 
   TrialTimings& timings = result.timings;
   timings.method = method.name;
   timings.trial = index;
+  const StageTimings stage_timings = pipeline.timings();
   for (std::size_t s = 0; s < kPipelineStageCount; ++s) {
     const auto stage = static_cast<PipelineStage>(s);
-    timings.count[s] = pipeline.timings().count(stage);
-    timings.p50[s] = pipeline.timings().quantile(stage, 0.5);
-    timings.p99[s] = pipeline.timings().quantile(stage, 0.99);
-    timings.max[s] = pipeline.timings().quantile(stage, 1.0);
+    timings.count[s] = stage_timings.count(stage);
+    timings.p50[s] = stage_timings.quantile(stage, 0.5);
+    timings.p99[s] = stage_timings.quantile(stage, 0.99);
+    timings.max[s] = stage_timings.quantile(stage, 1.0);
   }
   return result;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "saferpath/camera_model.h"
+#include "saferpath/ros_node_settings.h"
 
 namespace saferpath {
 
@@ -60,6 +61,8 @@ ParameterSchema pipeline_schema() {
   return s;
 }
 
+ParameterSchema ros_node_schema() { return ros_node_parameters().schema(); }
+
 ParameterSchema pipeline_document_schema() {
   ParameterSchema s;
   s.add_strings("plugin_paths", {}, "Extra folders searched for plugin libraries (relative to this file)");
@@ -67,6 +70,7 @@ ParameterSchema pipeline_document_schema() {
   s.add_enum("log_level", "warn", {"debug", "info", "warn", "error", "off"}, "Least severe message logged");
   s.add_section("robot", robot_schema(), "The robot (usually `extends: ../robots/NAME.yaml`)").required();
   s.add_section("pipeline", pipeline_schema(), "One plugin per stage").required();
+  s.add_section("ros", ros_node_schema(), "Topics and rates of the ROS node (saferpath_ros); unused elsewhere");
   return s;
 }
 

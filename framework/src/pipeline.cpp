@@ -81,10 +81,21 @@ void Pipeline::reset() {
   refiner_->reset();
   supervisor_->reset();
   tracker_->reset();
+  last_frame_ = FrameReport{};
+  const std::lock_guard<std::mutex> lock(state_mutex_);
   decision_ = Decision::stop("no frame processed yet");
   has_decision_ = false;
-  last_frame_ = FrameReport{};
   timings_.clear();
+}
+
+Decision Pipeline::decision() const {
+  const std::lock_guard<std::mutex> lock(state_mutex_);
+  return decision_;
+}
+
+StageTimings Pipeline::timings() const {
+  const std::lock_guard<std::mutex> lock(state_mutex_);
+  return timings_;
 }
 
 void Pipeline::fail_frame(const std::string& stage, const std::string& why) {
@@ -106,15 +117,20 @@ const FrameReport& Pipeline::on_frame(const Observation& observation) {
       logger_.debug("frame ", r.sequence, " t=", observation.time, ": ", to_string(r.decision.action), " (",
                     r.decision.reason, "); refinement ",
                     r.refinement.status.empty() ? "-" : r.refinement.brief_report());
+    const std::lock_guard<std::mutex> lock(state_mutex_);
     decision_ = r.decision;
     decision_time_ = observation.time;
+    decision_frame_ = r.sequence;
     has_decision_ = true;
     return r;
   };
   // Records one stage's outcome; returns false (after fail_frame) if it threw.
   const auto settle = [&](PipelineStage stage, const StageOutcome& outcome) {
     r.seconds[static_cast<std::size_t>(stage)] = outcome.seconds;
-    timings_.record(stage, outcome.seconds);
+    {
+      const std::lock_guard<std::mutex> lock(state_mutex_);
+      timings_.record(stage, outcome.seconds);
+    }
     if (!outcome.error.empty()) fail_frame(to_string(stage), outcome.error);
     return outcome.error.empty();
   };
@@ -235,38 +251,51 @@ ControlReport Pipeline::on_control(const RobotState& state) {
     logger_.warn("control: ", c.reason, "; stopping");
     return c;
   }
-  if (!has_decision_) {
-    c.reason = decision_.reason;
-    return c;
+  // A snapshot of the latest decision: the planning thread may replace it meanwhile.
+  Decision decision;
+  double decision_time = 0.0;
+  {
+    const std::lock_guard<std::mutex> lock(state_mutex_);
+    if (!has_decision_) {
+      c.reason = decision_.reason;
+      return c;
+    }
+    decision = decision_;
+    decision_time = decision_time_;
+    c.frame = decision_frame_;
   }
-  const double age = state.time - decision_time_;
+  const double age = state.time - decision_time;
   if (age > decision_timeout_) {
     std::ostringstream why;
     why << "latest decision is " << age << " s old (decision_timeout " << decision_timeout_ << " s)";
     c.reason = why.str();
     return c;
   }
-  c.reason = decision_.reason;
-  switch (decision_.action) {
+  c.from_frame = true;
+  c.reason = decision.reason;
+  switch (decision.action) {
     case Decision::Action::kStop:
       return c;
     case Decision::Action::kRotate:
       c.action = Decision::Action::kRotate;
-      c.command = clamp({0.0, decision_.omega});
+      c.command = clamp({0.0, decision.omega});
       return c;
     case Decision::Action::kTrack:
       break;
   }
   const auto start = Clock::now();
   try {
-    c.tracker = tracker_->track(decision_.trajectory, state);
+    c.tracker = tracker_->track(decision.trajectory, state);
   } catch (const std::exception& e) {
     c.tracker = TrackerOutput{Command::stop(), {}, false, std::string("threw: ") + e.what()};
   } catch (...) {
     c.tracker = TrackerOutput{Command::stop(), {}, false, "threw an unknown exception"};
   }
   c.seconds = seconds_since(start);
-  timings_.record(PipelineStage::kTracker, c.seconds);
+  {
+    const std::lock_guard<std::mutex> lock(state_mutex_);
+    timings_.record(PipelineStage::kTracker, c.seconds);
+  }
   if (!c.tracker.command.is_finite()) {
     c.tracker.ok = false;
     c.tracker.status = "non-finite command";

@@ -57,10 +57,12 @@ ValidatedDocument load_validated_document(const std::string& path, const std::ve
 }
 
 PipelineDocument load_pipeline_document(const std::string& path, const std::vector<std::string>& overrides,
-                                        PluginRegistry& registry) {
+                                        PluginRegistry& registry,
+                                        const std::function<void(ConfigNode&)>& before_validation) {
   PipelineDocument doc;
   doc.path = path;
-  ValidatedDocument loaded = load_validated_document(path, overrides, registry, pipeline_document_schema());
+  ValidatedDocument loaded =
+      load_validated_document(path, overrides, registry, pipeline_document_schema(), before_validation);
   doc.tree = std::move(loaded.tree);
   doc.parameters = std::move(loaded.parameters);
   doc.robot = RobotDescription::from_parameters(doc.parameters.get_section("robot"));

@@ -1,7 +1,9 @@
 #include "saferpath/pipeline.h"
 
 #include <cmath>
+#include <condition_variable>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -130,6 +132,36 @@ class RecordingGuidance : public GuidanceSource {
   bool none_;
 };
 
+// Guidance that waits, in its second and later frames, until the test opens the gate: a slow
+// network, to show that control ticks do not wait for it.
+struct Gate {
+  std::mutex mutex;
+  std::condition_variable changed;
+  bool open = false;
+  bool waiting = false;
+  int calls = 0;
+};
+
+class GatedGuidance : public GuidanceSource {
+ public:
+  explicit GatedGuidance(Gate* gate) : gate_(gate) {}
+  Guidance propose(const Observation&) override {
+    std::unique_lock<std::mutex> lock(gate_->mutex);
+    const double lateral = gate_->calls == 0 ? 0.0 : 0.6;  // the second plan bends left
+    if (gate_->calls++ > 0) {
+      gate_->waiting = true;
+      gate_->changed.notify_all();
+      gate_->changed.wait(lock, [this] { return gate_->open; });
+    }
+    Guidance g;
+    g.trajectory = Trajectory::from_points({{0, 0}, {0.5, lateral}, {1.0, 2 * lateral}}, 0.5, Frame::kRobot);
+    return g;
+  }
+
+ private:
+  Gate* gate_;
+};
+
 template <class Base, class T>
 PluginInfo faulty(const std::string& name) {
   ParameterSchema s;
@@ -167,9 +199,14 @@ class PipelineTest : public ::testing::Test {
                              [this](const Parameters& p, const PluginContext&) {
                                return std::make_unique<RecordingGuidance>(&threads_, p.get_bool("fault"));
                              }});
+    registry_.add(PluginInfo{GuidanceSource::kKind, "gated", "waits for the test from its second frame on", "",
+                             ParameterSchema{}, [this](const Parameters&, const PluginContext&) {
+                               return std::make_unique<GatedGuidance>(&gate_);
+                             }});
   }
 
   StageThreads threads_;
+  Gate gate_;
 
   std::unique_ptr<Pipeline> make(const std::vector<std::string>& overrides) {
     const std::string file = std::string(SAFERPATH_SOURCE_DIR) + "/configs/pipelines/minimal.yaml";
@@ -396,6 +433,51 @@ TEST_F(PipelineTest, AConcurrentMapperRunsBesideTheGuidanceWithTheSameResults) {
   threads_.mapper_calls = 0;
   make(concurrent_stages)->on_frame(frame(0.0, s));
   EXPECT_EQ(threads_.mapper_calls, 0);
+}
+
+TEST_F(PipelineTest, ControlTicksRunWhileAFrameIsStillBeingPlanned) {
+  // decision_timeout 10 s so that the first plan stays valid through the test.
+  auto p = make({"pipeline.guidance=gated", "pipeline.decision_timeout=10"});
+  RobotState s;
+  ASSERT_EQ(p->on_frame(frame(0.0, s)).decision.action, Decision::Action::kTrack);
+  const Command straight = p->on_control(s).command;
+  EXPECT_GT(straight.v, 0.0);
+  EXPECT_NEAR(straight.omega, 0.0, 1e-9);
+
+  FrameReport second;
+  Observation next = frame(0.5, s);
+  next.sequence = 1;
+  std::thread planning([&] { second = p->on_frame(next); });
+  {
+    std::unique_lock<std::mutex> lock(gate_.mutex);
+    gate_.changed.wait(lock, [this] { return gate_.waiting; });
+  }
+  // The planning thread is inside the guidance stage: ticks answer from the first plan.
+  for (int tick = 1; tick <= 20; ++tick) {
+    RobotState now = s;
+    now.time = 0.5 + 0.05 * tick;
+    const ControlReport c = p->on_control(now);
+    EXPECT_EQ(c.action, Decision::Action::kTrack) << c.reason;
+    EXPECT_TRUE(c.from_frame);
+    EXPECT_EQ(c.frame, 0u);  // the command follows frame 0's decision
+    EXPECT_EQ(c.command.v, straight.v);
+    EXPECT_EQ(c.command.omega, straight.omega);
+  }
+  EXPECT_EQ(p->decision().trajectory.poses.back().y, 0.0);
+  {
+    const std::lock_guard<std::mutex> lock(gate_.mutex);
+    gate_.open = true;
+  }
+  gate_.changed.notify_all();
+  planning.join();
+  ASSERT_EQ(second.decision.action, Decision::Action::kTrack) << second.decision.reason;
+  RobotState later = s;
+  later.time = 1.6;
+  const ControlReport bent = p->on_control(later);
+  EXPECT_GT(bent.command.omega, 0.0);  // the new plan bends left
+  EXPECT_EQ(bent.frame, 1u);
+  EXPECT_NEAR(p->decision().trajectory.poses.back().y, 1.2, 1e-9);
+  EXPECT_EQ(p->timings().count(PipelineStage::kTracker), 22u);
 }
 
 TEST_F(PipelineTest, ConstructionErrorsNameTheStage) {

@@ -11,7 +11,10 @@ ParameterSchema camera_schema();
 ParameterSchema robot_schema();
 // `pipeline:` — one plugin block per stage plus the pipeline's own safety settings.
 ParameterSchema pipeline_schema();
-// A pipeline file: plugin_paths, seed, log_level, robot, pipeline.
+// `ros:` — the ROS node's topics, rates and timeouts (saferpath_ros, docs/ros.md). Optional in
+// a pipeline file; the node's private ROS parameters of the same names override it.
+ParameterSchema ros_node_schema();
+// A pipeline file: plugin_paths, seed, log_level, robot, pipeline, and the optional ros.
 ParameterSchema pipeline_document_schema();
 
 // The camera described by a validated `camera:` section. Throws ConfigError.

@@ -70,6 +70,11 @@ class BoundParameters {
     readers_.push_back([name, field](const Parameters& p, Settings& s) { s.*field = p.get_bool(name); });
     return schema_.add_bool(name, default_value, std::move(description));
   }
+  ParameterSpec& bind(const std::string& name, std::string Settings::*field, std::string default_value,
+                      std::string description) {
+    readers_.push_back([name, field](const Parameters& p, Settings& s) { s.*field = p.get_string(name); });
+    return schema_.add_string(name, std::move(default_value), std::move(description));
+  }
   ParameterSpec& bind(const std::string& name, std::vector<double> Settings::*field, std::vector<double> default_value,
                       std::string description) {
     readers_.push_back([name, field](const Parameters& p, Settings& s) { s.*field = p.get_doubles(name); });

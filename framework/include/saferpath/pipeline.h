@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "saferpath/command.h"
@@ -45,6 +46,9 @@ struct ControlReport {
   TrackerOutput tracker;    // valid when action == kTrack
   std::string reason;       // why the command is what it is
   double seconds = 0.0;     // tracker wall time
+  bool from_frame = false;  // the command follows a frame's decision (not "no frame yet" or a
+                            // stale decision); then `frame` is that frame's sequence
+  std::uint64_t frame = 0;
 };
 
 // Composes guidance → mapper → refiner → supervisor per frame, and the tracker per control
@@ -55,7 +59,11 @@ struct ControlReport {
 // the caller's (the two stages share nothing but the observation); it joins it before it
 // returns, whatever the guidance did.
 //
-// Thread-safety: one thread at a time (on_frame and on_control must not overlap).
+// Thread-safety: on_frame() and on_control() may run at the same time on two threads (a
+// planning thread and a control loop, as on a robot: a slow frame never delays a command);
+// each of them on one thread at a time. The latest decision and the timings are guarded;
+// decision() and timings() return copies and may be called from any thread. reset() and
+// last_frame() belong to the planning thread (reset() with neither call running).
 class Pipeline {
  public:
   // Builds every stage from a validated `pipeline:` section. Throws PluginError/ConfigError.
@@ -74,9 +82,11 @@ class Pipeline {
   ControlReport on_control(const RobotState& state);
 
   // The latest decision (kTrack trajectories in the odom frame); kStop before the first frame.
-  const Decision& decision() const { return decision_; }
+  Decision decision() const;
+  // What the latest on_frame() produced (the planning thread's).
   const FrameReport& last_frame() const { return last_frame_; }
-  const StageTimings& timings() const { return timings_; }
+  // A copy of the wall-time statistics of every stage so far.
+  StageTimings timings() const;
   const RobotDescription& robot() const { return *robot_; }
 
   // Resets every stage and forgets the latest decision (start of an episode).
@@ -101,10 +111,12 @@ class Pipeline {
   double decision_timeout_ = 1.0;
   bool stop_on_goal_ = true;
   bool concurrent_mapper_ = false;
+  FrameReport last_frame_;  // the planning thread's
+  mutable std::mutex state_mutex_;  // guards the four members below
   Decision decision_;
   double decision_time_ = 0.0;
+  std::uint64_t decision_frame_ = 0;
   bool has_decision_ = false;
-  FrameReport last_frame_;
   StageTimings timings_;
 };
 

@@ -44,8 +44,11 @@ ValidatedDocument load_validated_document(const std::string& path, const std::ve
 
 // Loads `path`, applies `overrides` ("a.b=value"), loads the plugins of the search path
 // (SAFERPATH_PLUGIN_PATH, the file's plugin_paths:, the built-in folder) into `registry`, and
-// validates the whole file. Throws ConfigError listing every problem.
+// validates the whole file. `before_validation`, when given, rewrites the tree after the
+// overrides (the ROS node sets its parameters there, each with its own location). Throws
+// ConfigError listing every problem.
 PipelineDocument load_pipeline_document(const std::string& path, const std::vector<std::string>& overrides,
-                                        PluginRegistry& registry);
+                                        PluginRegistry& registry,
+                                        const std::function<void(ConfigNode&)>& before_validation = {});
 
 }  // namespace saferpath
