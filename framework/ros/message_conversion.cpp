@@ -31,6 +31,23 @@ cv::Mat view_of(const sensor_msgs::Image& image, int type) {
                  const_cast<unsigned char*>(image.data.data()), image.step);
 }
 
+// `image`'s pixels, row by row without padding, as a message of `encoding`.
+sensor_msgs::Image image_message(const cv::Mat& image, const std::string& encoding, const std::string& frame_id,
+                                 double stamp) {
+  sensor_msgs::Image m;
+  m.header.frame_id = frame_id;
+  m.header.stamp = stamp_of(stamp);
+  m.height = static_cast<std::uint32_t>(image.rows);
+  m.width = static_cast<std::uint32_t>(image.cols);
+  m.encoding = encoding;
+  m.is_bigendian = 0;
+  m.step = static_cast<std::uint32_t>(image.cols * image.elemSize());
+  m.data.resize(static_cast<std::size_t>(m.step) * m.height);
+  for (int r = 0; r < image.rows; ++r)
+    std::memcpy(m.data.data() + static_cast<std::size_t>(r) * m.step, image.ptr(r), m.step);
+  return m;
+}
+
 }  // namespace
 
 cv::Mat rgb_from_image(const sensor_msgs::Image& image) {
@@ -123,34 +140,12 @@ nav_msgs::Path path_from_trajectory(const Trajectory& trajectory, const std::str
 sensor_msgs::Image image_from_mat(const cv::Mat& image, const std::string& encoding, const std::string& frame_id,
                                   double stamp) {
   if (image.type() != CV_8UC3) throw std::invalid_argument("image_from_mat: the image must be CV_8UC3");
-  sensor_msgs::Image m;
-  m.header.frame_id = frame_id;
-  m.header.stamp = stamp_of(stamp);
-  m.height = static_cast<std::uint32_t>(image.rows);
-  m.width = static_cast<std::uint32_t>(image.cols);
-  m.encoding = encoding;
-  m.is_bigendian = 0;
-  m.step = static_cast<std::uint32_t>(image.cols * 3);
-  m.data.resize(static_cast<std::size_t>(m.step) * m.height);
-  for (int r = 0; r < image.rows; ++r)
-    std::memcpy(m.data.data() + static_cast<std::size_t>(r) * m.step, image.ptr(r), m.step);
-  return m;
+  return image_message(image, encoding, frame_id, stamp);
 }
 
 sensor_msgs::Image image_from_depth(const cv::Mat& depth, const std::string& frame_id, double stamp) {
   if (depth.type() != CV_32FC1) throw std::invalid_argument("image_from_depth: the depth must be CV_32FC1");
-  sensor_msgs::Image m;
-  m.header.frame_id = frame_id;
-  m.header.stamp = stamp_of(stamp);
-  m.height = static_cast<std::uint32_t>(depth.rows);
-  m.width = static_cast<std::uint32_t>(depth.cols);
-  m.encoding = "32FC1";
-  m.is_bigendian = 0;
-  m.step = static_cast<std::uint32_t>(depth.cols * sizeof(float));
-  m.data.resize(static_cast<std::size_t>(m.step) * m.height);
-  for (int r = 0; r < depth.rows; ++r)
-    std::memcpy(m.data.data() + static_cast<std::size_t>(r) * m.step, depth.ptr(r), m.step);
-  return m;
+  return image_message(depth, "32FC1", frame_id, stamp);
 }
 
 nav_msgs::OccupancyGrid occupancy_from_field(const ScoreField& field, const Pose2& capture, int cells,

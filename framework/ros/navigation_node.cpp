@@ -88,6 +88,11 @@ void NavigationNode::stop() {
     stopping_ = true;
   }
   stop_requested_.notify_all();
+  {
+    // The planning thread tests stopping_ under input_mutex_: taking it here means it either
+    // sees the flag or is already waiting for the notification below (no lost wake-up).
+    const std::lock_guard<std::mutex> lock(input_mutex_);
+  }
   input_changed_.notify_all();
   if (control_thread_.joinable()) control_thread_.join();
   if (planning_thread_.joinable()) planning_thread_.join();
@@ -138,20 +143,16 @@ void NavigationNode::accept_frame(cv::Mat rgb, const ros::Time& stamp) {
 }
 
 void NavigationNode::on_image(const sensor_msgs::ImageConstPtr& message) {
-  try {
-    accept_frame(rgb_from_image(*message), message->header.stamp);
-  } catch (const std::exception& e) {
-    {
-      const std::lock_guard<std::mutex> lock(input_mutex_);
-      ++counters_.bad_frames;
-    }
-    ROS_WARN_STREAM_THROTTLE(2.0, "saferpath_ros: camera frame on " << image_sub_.getTopic() << " ignored: " << e.what());
-  }
+  accept_decoded([&] { return rgb_from_image(*message); }, message->header.stamp);
 }
 
 void NavigationNode::on_compressed(const sensor_msgs::CompressedImageConstPtr& message) {
+  accept_decoded([&] { return rgb_from_compressed(*message); }, message->header.stamp);
+}
+
+void NavigationNode::accept_decoded(const std::function<cv::Mat()>& decode, const ros::Time& stamp) {
   try {
-    accept_frame(rgb_from_compressed(*message), message->header.stamp);
+    accept_frame(decode(), stamp);
   } catch (const std::exception& e) {
     {
       const std::lock_guard<std::mutex> lock(input_mutex_);

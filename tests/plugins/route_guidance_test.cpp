@@ -389,6 +389,43 @@ TEST_F(RouteGuidanceTest, DetoursHaveTheConfiguredRateDurationAndShift) {
   EXPECT_NEAR(detours / free_time, 0.1, 0.02);
 }
 
+TEST_F(RouteGuidanceTest, TurnsAwayRotateTheGuidanceAboutTheRobotAtTheConfiguredRate) {
+  // Frames every 0.1 s; a turn away lasts 1 s and rotates the waypoints by 1.5..3 rad to one side.
+  const MissionContext m = mission(open_map());
+  auto g = make("{plugin: route, waypoints: 2, spin_rate: 0.1, spin_duration: 1.0, spin_angle: 3.0}", &m);
+  const Guidance straight = make("{plugin: route, waypoints: 2}", &m)->propose(at({0.0, 0.0, 0.0}, 0.0));
+  const Point2 ahead = straight.trajectory.poses[2].position();
+  const int n = 20000;
+  int turns = 0, turned = 0, run = 0;
+  double previous = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Guidance out = g->propose(at({0.0, 0.0, 0.0}, 0.1 * i));
+    ASSERT_EQ(out.trajectory.size(), 3u);
+    const Point2 p = out.trajectory.poses[2].position();
+    EXPECT_NEAR(norm(p), norm(ahead), 1e-9);  // a rotation about the robot: distances kept
+    const double angle = std::atan2(p.y, p.x) - std::atan2(ahead.y, ahead.x);
+    const double a = std::atan2(std::sin(angle), std::cos(angle));
+    if (std::abs(a) > 1e-9) {
+      EXPECT_GE(std::abs(a), 1.5 - 1e-9);
+      if (previous == 0.0) ++turns;
+      if (previous != 0.0) {
+        EXPECT_NEAR(a, previous, 1e-9);  // constant within a turn
+      }
+      ++turned;
+      ++run;
+      previous = a;
+    } else {
+      if (previous != 0.0) {
+        EXPECT_EQ(run, 10);  // each turn lasts 1 s
+      }
+      run = 0;
+      previous = 0.0;
+    }
+  }
+  const double free_time = 0.1 * (n - turned);
+  EXPECT_NEAR(turns / free_time, 0.1, 0.02);
+}
+
 TEST_F(RouteGuidanceTest, DroppedFramesHaveTheConfiguredRate) {
   const MissionContext m = mission(open_map());
   auto g = make("{plugin: route, drop_probability: 0.3}", &m);

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "saferpath/ornstein_uhlenbeck.h"
+#include "imperfection_episodes.h"
 #include "route_follower.h"
 #include "plan_cache.h"
 #include "route_parameters.h"
@@ -38,6 +39,9 @@ class RouteGuidance final : public GuidanceSource {
     s.add_double("detour_rate", 0.0, "Imperfection (training data): detours started per second of driving (Poisson); a detour shifts the waypoints sideways, then ends and the robot recovers").unit("1/s").range(0, 10);
     s.add_double("detour_duration", 1.5, "How long one detour lasts").unit("s").range(0.01, 60);
     s.add_double("detour_offset", 0.3, "Largest lateral shift of a detour; each draws |shift| in [offset/2, offset] and a random side").unit("m").range(0, 5);
+    s.add_double("spin_rate", 0.0, "Imperfection (training data): turns away started per second of driving (Poisson); a turn rotates the waypoints about the robot, so it turns away from the route, then ends and the robot turns back").unit("1/s").range(0, 10);
+    s.add_double("spin_duration", 2.0, "How long one turn away lasts").unit("s").range(0.01, 60);
+    s.add_double("spin_angle", 3.14159, "Largest rotation of a turn away; each draws |angle| in [angle/2, angle] and a random side").unit("rad").range(0, 3.14159);
     s.add_double("latency", 0.0, "Imperfection: waypoints computed from the pose this long before capture").unit("s").at_least(0);
     return s;
   }
@@ -52,9 +56,8 @@ class RouteGuidance final : public GuidanceSource {
         heading_bias_(p.get_double("heading_bias")),
         drop_probability_(p.get_double("drop_probability")),
         latency_(p.get_double("latency")),
-        detour_rate_(p.get_double("detour_rate")),
-        detour_duration_(p.get_double("detour_duration")),
-        detour_offset_(p.get_double("detour_offset")),
+        detour_(p.get_double("detour_rate"), p.get_double("detour_duration"), p.get_double("detour_offset")),
+        spin_(p.get_double("spin_rate"), p.get_double("spin_duration"), p.get_double("spin_angle")),
         lateral_(p.get_double("lateral_noise"), p.get_double("noise_correlation_time")) {
     if (ctx.mission != nullptr) mission_ = *ctx.mission;
     const double speed = p.get_double("nominal_speed") > 0.0 ? p.get_double("nominal_speed") : ctx.robot->max_linear_velocity;
@@ -74,9 +77,8 @@ class RouteGuidance final : public GuidanceSource {
     uniform_.reset();
     noise_rng_.seed(derive_seed(seed_, "route/lateral_noise"));
     drop_rng_.seed(derive_seed(seed_, "route/drop"));
-    detour_rng_.seed(derive_seed(seed_, "route/detour"));
-    detour_left_ = 0.0;
-    detour_shift_ = 0.0;
+    detour_.reset(derive_seed(seed_, "route/detour"));
+    spin_.reset(derive_seed(seed_, "route/spin"));
   }
 
   Guidance propose(const Observation& observation) override {
@@ -89,7 +91,8 @@ class RouteGuidance final : public GuidanceSource {
       return g;
     }
     const double step = time_step(observation.time);
-    const double offset = lateral_.step(step, noise_rng_) + detour_step(step);
+    const double offset = lateral_.step(step, noise_rng_) + detour_.step(step);
+    const double rotation = heading_bias_ + spin_.step(step);
     const bool dropped = drop_probability_ > 0.0 && uniform_(drop_rng_) < drop_probability_;
     const Pose2 source_pose = delayed_pose(observation.time, pose);
 
@@ -103,7 +106,7 @@ class RouteGuidance final : public GuidanceSource {
     std::vector<Point2> points{{0.0, 0.0}};
     for (const Point2& w : follower_->waypoints_ahead(source_pose.position(), waypoints_, spacing_))
       points.push_back(source_pose.inverse_transform(w));
-    apply_imperfections(points, offset);
+    apply_imperfections(points, offset, rotation);
     g.trajectory = Trajectory::from_points(points, dt_, Frame::kRobot, pose);
     if (g.trajectory.size() == 1) g.trajectory.poses[0].theta = 0.0;
     return g;
@@ -131,24 +134,6 @@ class RouteGuidance final : public GuidanceSource {
     follower_.emplace(r.path);
   }
 
-  // The lateral shift of the current detour (0 between detours), advanced by `step` seconds.
-  double detour_step(double step) {
-    if (detour_rate_ <= 0.0) return 0.0;
-    if (detour_left_ > 0.0) {
-      detour_left_ -= step;
-      if (detour_left_ > 1e-9) return detour_shift_;
-      detour_left_ = 0.0;
-      return 0.0;
-    }
-    if (uniform_(detour_rng_) < 1.0 - std::exp(-detour_rate_ * step)) {
-      detour_left_ = detour_duration_;
-      const double magnitude = detour_offset_ * (0.5 + 0.5 * uniform_(detour_rng_));
-      detour_shift_ = uniform_(detour_rng_) < 0.5 ? -magnitude : magnitude;
-      return detour_shift_;
-    }
-    return 0.0;
-  }
-
   double time_step(double time) {
     double step = frame_period_;
     if (last_time_ && std::isfinite(time) && time > *last_time_) step = time - *last_time_;
@@ -165,9 +150,9 @@ class RouteGuidance final : public GuidanceSource {
     return history_.front().second;
   }
 
-  // Lateral offset (along each waypoint's left normal) and heading bias (rotation about the
-  // robot); the first point stays at the robot.
-  void apply_imperfections(std::vector<Point2>& points, double offset) const {
+  // Lateral offset (along each waypoint's left normal) and rotation about the robot (heading
+  // bias and turns away); the first point stays at the robot.
+  void apply_imperfections(std::vector<Point2>& points, double offset, double rotation) const {
     if (offset != 0.0 && points.size() > 1) {
       const std::vector<Point2> exact = points;
       for (std::size_t k = 1; k < exact.size(); ++k) {
@@ -176,8 +161,8 @@ class RouteGuidance final : public GuidanceSource {
         if (n > 0.0) points[k] = exact[k] + offset * Point2{-d.y / n, d.x / n};
       }
     }
-    if (heading_bias_ != 0.0) {
-      const double c = std::cos(heading_bias_), s = std::sin(heading_bias_);
+    if (rotation != 0.0) {
+      const double c = std::cos(rotation), s = std::sin(rotation);
       for (Point2& q : points) q = {c * q.x - s * q.y, s * q.x + c * q.y};
     }
   }
@@ -194,9 +179,8 @@ class RouteGuidance final : public GuidanceSource {
   double heading_bias_;
   double drop_probability_;
   double latency_;
-  double detour_rate_, detour_duration_, detour_offset_;
-  double detour_left_ = 0.0, detour_shift_ = 0.0;
-  std::mt19937_64 detour_rng_;
+  route::ImperfectionEpisodes detour_;  // lateral shifts (m)
+  route::ImperfectionEpisodes spin_;    // rotations about the robot (rad)
   OrnsteinUhlenbeck lateral_;
   std::mt19937_64 noise_rng_;
   std::mt19937_64 drop_rng_;

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -88,6 +89,8 @@ class NavigationNode {
   void on_compressed(const sensor_msgs::CompressedImageConstPtr& message);
   void on_odometry(const nav_msgs::OdometryConstPtr& message);
   void on_depth(const sensor_msgs::ImageConstPtr& message);
+  // Decodes a camera message (a bad one is counted and logged, never planned) and queues it.
+  void accept_decoded(const std::function<cv::Mat()>& decode, const ros::Time& stamp);
   void accept_frame(cv::Mat rgb, const ros::Time& stamp);
   void planning_loop();
   void control_loop();
