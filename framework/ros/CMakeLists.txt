@@ -4,6 +4,7 @@ add_library(saferpath_ros_support STATIC
   bag_reading.cpp
   message_conversion.cpp
   navigation_node.cpp
+  odometry_history.cpp
   node_setup.cpp
   ros_parameters.cpp
   sim_ros_robot.cpp)

@@ -12,7 +12,6 @@
 #include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
 
-#include "saferpath/geometry.h"
 #include "saferpath/ros/message_conversion.h"
 
 namespace saferpath::ros1 {
@@ -120,29 +119,6 @@ std::vector<RobotState> read_bag_odometry(const std::string& path, const std::st
   if (out.empty()) no_messages(bag, path, topic, "nav_msgs/Odometry");
   std::stable_sort(out.begin(), out.end(), [](const RobotState& a, const RobotState& b) { return a.time < b.time; });
   return out;
-}
-
-bool odometry_at(const std::vector<RobotState>& odometry, double time, double max_extrapolation, RobotState& state) {
-  if (odometry.empty() || time < odometry.front().time) return false;
-  const auto after = std::upper_bound(odometry.begin(), odometry.end(), time,
-                                      [](double t, const RobotState& s) { return t < s.time; });
-  if (after == odometry.end()) {
-    if (time - odometry.back().time > max_extrapolation) return false;
-    state = odometry.back();
-  } else {
-    const RobotState& a = *(after - 1);
-    const RobotState& b = *after;
-    const double span = b.time - a.time;
-    const double w = span > 0.0 ? (time - a.time) / span : 0.0;
-    state = a;
-    state.pose.x = a.pose.x + w * (b.pose.x - a.pose.x);
-    state.pose.y = a.pose.y + w * (b.pose.y - a.pose.y);
-    state.pose.theta = wrap_angle(a.pose.theta + w * wrap_angle(b.pose.theta - a.pose.theta));
-    state.v = a.v + w * (b.v - a.v);
-    state.omega = a.omega + w * (b.omega - a.omega);
-  }
-  state.time = time;
-  return true;
 }
 
 }  // namespace saferpath::ros1

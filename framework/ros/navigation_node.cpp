@@ -20,6 +20,11 @@ namespace {
 
 using SteadyClock = std::chrono::steady_clock;
 
+// How far past its last message the odometry is extrapolated for a frame's stamp, and how much
+// of it is kept.
+constexpr double kOdometryExtrapolation = 0.1;  // s
+constexpr double kOdometrySpan = 2.0;           // s
+
 double ms_since(SteadyClock::time_point start) {
   return std::chrono::duration<double, std::milli>(SteadyClock::now() - start).count();
 }
@@ -45,7 +50,8 @@ NavigationNode::NavigationNode(const NodeSetup& setup, const PluginRegistry& reg
       logger_(logger.child("ros")),
       pipeline_(setup.pipeline, setup.robot, registry, logger, setup.seed, setup.mission, TimeLimits::kEnforced),
       nh_(nh),
-      private_nh_(private_nh) {
+      private_nh_(private_nh),
+      odometry_history_(kOdometrySpan) {
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>(settings_.cmd_vel_topic, 1);
   guidance_pub_ = private_nh_.advertise<nav_msgs::Path>("guidance", 1);
   trajectory_pub_ = private_nh_.advertise<nav_msgs::Path>("trajectory", 1);
@@ -169,8 +175,11 @@ void NavigationNode::on_odometry(const nav_msgs::OdometryConstPtr& message) {
     ROS_WARN_STREAM_THROTTLE(2.0, "saferpath_ros: non-finite odometry on " << odom_sub_.getTopic() << " ignored");
     return;
   }
+  RobotState stamped = state;
+  stamped.time = stamp_or(message->header.stamp, now);
   const std::lock_guard<std::mutex> lock(input_mutex_);
   odometry_ = state;
+  odometry_history_.add(stamped);
   odometry_frame_ = message->header.frame_id;
   have_odom_ = true;
   last_odom_ = now;
@@ -223,7 +232,19 @@ void NavigationNode::planning_loop() {
         if (have_depth_ && std::abs(depth_stamp_ - frame.stamp) <= settings_.depth_sync_tolerance) depth = depth_;
       }
       if (!have_odom_ || frame.arrival - last_odom_ > settings_.input_timeout) continue;  // control stops
+      // The state at capture: the odometry interpolated at the frame's stamp, when the stamps
+      // of both share a clock; else the latest odometry.
       state = odometry_;
+      RobotState at_capture;
+      if (odometry_history_.at(frame.stamp, kOdometryExtrapolation, at_capture)) {
+        state.pose = at_capture.pose;
+        state.v = at_capture.v;
+        state.omega = at_capture.omega;
+      } else if (!warned_stamps_) {
+        warned_stamps_ = true;
+        ROS_WARN_STREAM("saferpath_ros: the camera stamp " << frame.stamp << " s is not within the odometry's stamps "
+                        "(another clock?): frames take the latest odometry as their state (logged once)");
+      }
     }
     if (!settings_.depth_topic.empty() && depth.empty() && !warned_depth_) {
       warned_depth_ = true;

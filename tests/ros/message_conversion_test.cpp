@@ -142,5 +142,28 @@ TEST(BagOdometry, StatesAreInterpolatedBetweenMessagesAlongTheShorterArc) {
   EXPECT_FALSE(odometry_at(odometry, 0.9, 0.5, s));  // before the first message: unknown
 }
 
+TEST(OdometryHistory, KeepsItsSpanAndStartsOverWhenTheClockGoesBack) {
+  OdometryHistory history(1.0);
+  for (int k = 0; k <= 20; ++k) {
+    RobotState s;
+    s.time = 0.1 * k;
+    s.pose = {0.1 * k, 0.0, 0.0};
+    history.add(s);
+  }
+  RobotState s;
+  ASSERT_TRUE(history.at(1.55, 0.1, s));
+  EXPECT_NEAR(s.pose.x, 1.55, 1e-12);
+  EXPECT_FALSE(history.at(0.5, 0.1, s));  // older than the 1 s kept (the history starts at 1.0 s)
+  EXPECT_TRUE(history.at(1.0, 0.1, s));
+  EXPECT_TRUE(history.at(2.08, 0.1, s));  // just past the newest: the newest
+  EXPECT_NEAR(s.pose.x, 2.0, 1e-12);
+  EXPECT_FALSE(history.at(2.2, 0.1, s));
+  RobotState restart;
+  restart.time = 0.05;  // a restarted simulation
+  history.add(restart);
+  EXPECT_FALSE(history.at(1.55, 0.1, s));
+  EXPECT_TRUE(history.at(0.05, 0.1, s));
+}
+
 }  // namespace
 }  // namespace saferpath::ros1

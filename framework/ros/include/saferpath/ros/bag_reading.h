@@ -11,6 +11,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "saferpath/command.h"
+#include "saferpath/ros/odometry_history.h"
 
 namespace saferpath::ros1 {
 
@@ -48,11 +49,5 @@ class BagImageReader {
 // The odometry of `topic` (nav_msgs/Odometry), one state per message, sorted by time (header
 // stamp, or receive time when zero). Throws std::runtime_error like BagImageReader.
 std::vector<RobotState> read_bag_odometry(const std::string& bag, const std::string& topic);
-
-// The robot state at `time` from `odometry` (sorted by time): linear interpolation between the
-// two messages around it (the yaw along the shorter arc); the last message for up to
-// `max_extrapolation` seconds after it. False when `time` is before the first message or too
-// long after the last.
-bool odometry_at(const std::vector<RobotState>& odometry, double time, double max_extrapolation, RobotState& state);
 
 }  // namespace saferpath::ros1

@@ -26,6 +26,7 @@
 #include "saferpath/pipeline.h"
 #include "saferpath/plugin_registry.h"
 #include "saferpath/robot_description.h"
+#include "saferpath/ros/odometry_history.h"
 #include "saferpath/ros_node_settings.h"
 
 namespace saferpath::ros1 {
@@ -113,11 +114,12 @@ class NavigationNode {
   std::optional<Frame> pending_;
   bool have_image_ = false, have_odom_ = false, have_depth_ = false;
   double last_image_ = 0.0, last_odom_ = 0.0;  // ROS time of arrival
-  RobotState odometry_;
+  RobotState odometry_;  // the latest, timed by its arrival
+  OdometryHistory odometry_history_;  // timed by the messages' stamps
   std::string odometry_frame_;
   cv::Mat depth_;
   double depth_stamp_ = 0.0;
-  bool warned_size_ = false, warned_depth_ = false;
+  bool warned_size_ = false, warned_depth_ = false, warned_stamps_ = false;
   // The latest planned frame: which sequence, and when its image arrived (for ~latency).
   std::uint64_t planned_sequence_ = 0;
   bool planned_any_ = false;
