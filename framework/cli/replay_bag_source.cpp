@@ -11,19 +11,19 @@ constexpr double kOdometryExtrapolation = 0.5;  // s
 class BagSource final : public ReplaySource {
  public:
   BagSource(const std::string& bag, const std::string& image_topic, const std::string& odom_topic)
-      : reader_(bag, image_topic), description_(bag + " topic " + image_topic), odom_topic_(odom_topic) {
+      : reader_(bag, image_topic), bag_(bag), image_topic_(image_topic), odom_topic_(odom_topic) {
     if (!odom_topic.empty()) odometry_ = ros1::read_bag_odometry(bag, odom_topic);
   }
 
   std::size_t size() const override { return reader_.size(); }
-  std::string description() const override { return description_; }
+  std::string description() const override { return bag_ + " topic " + image_topic_; }
   bool has_odometry() const override { return !odom_topic_.empty(); }
 
   bool next(ReplayFrame& frame) override {
     ros1::BagImage image;
     if (!reader_.next(image)) return false;
     frame = ReplayFrame{};
-    frame.name = description_.substr(description_.rfind(' ') + 1) + "#" + std::to_string(image.index);
+    frame.name = image_topic_ + "#" + std::to_string(image.index);
     frame.rgb = std::move(image.rgb);
     frame.error = image.error;
     if (!odom_topic_.empty()) {
@@ -41,7 +41,7 @@ class BagSource final : public ReplaySource {
 
  private:
   ros1::BagImageReader reader_;
-  std::string description_, odom_topic_;
+  std::string bag_, image_topic_, odom_topic_;
   std::vector<RobotState> odometry_;
 };
 

@@ -47,12 +47,6 @@ double message_time(const ros::Time& stamp, const rosbag::MessageInstance& m) {
 
 }  // namespace
 
-std::string describe_bag_topics(const std::string& path) {
-  rosbag::Bag bag;
-  open_bag(bag, path);
-  return topics_of(bag);
-}
-
 struct BagImageReader::State {
   rosbag::Bag bag;
   std::unique_ptr<rosbag::View> view;

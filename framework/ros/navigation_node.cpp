@@ -107,12 +107,15 @@ void NavigationNode::stop() {
     cmd_pub_.publish(twist_from_command(Command::stop()));
     std::this_thread::sleep_for(std::chrono::milliseconds(70));
   }
-  ROS_INFO_STREAM("saferpath_ros: stopped with a zero twist on " << cmd_pub_.getTopic());
-}
-
-NodeCounters NavigationNode::counters() const {
-  const std::lock_guard<std::mutex> lock(input_mutex_);
-  return counters_;
+  Counters c;
+  {
+    const std::lock_guard<std::mutex> lock(input_mutex_);
+    c = counters_;
+  }
+  ROS_INFO_STREAM("saferpath_ros: stopped with a zero twist on " << cmd_pub_.getTopic() << "; " << c.frames_received
+                  << " camera frames received (" << c.bad_frames << " undecodable), " << c.frames_planned
+                  << " planned, " << c.frames_dropped << " dropped while the planner was busy; " << c.commands
+                  << " commands, " << c.stale_stops << " of them zero for stale input");
 }
 
 std::string NavigationNode::odom_frame_id() const {

@@ -46,10 +46,6 @@ ConfigNode to_node(XmlRpc::XmlRpcValue& value, const SourceLocation& at, const s
 
 }  // namespace
 
-bool has_ros_parameter(const ros::NodeHandle& private_nh, const std::string& name) {
-  return private_nh.hasParam(name);
-}
-
 ConfigNode ros_parameter_node(const ros::NodeHandle& private_nh, const std::string& name) {
   XmlRpc::XmlRpcValue value;
   const SourceLocation at = where(private_nh, name);
@@ -57,18 +53,9 @@ ConfigNode ros_parameter_node(const ros::NodeHandle& private_nh, const std::stri
   return to_node(value, at, name);
 }
 
-std::string ros_parameter_text(const ros::NodeHandle& private_nh, const std::string& name,
-                               const std::string& fallback) {
-  if (!has_ros_parameter(private_nh, name)) return fallback;
-  const ConfigNode node = ros_parameter_node(private_nh, name);
-  if (!node.is_scalar())
-    throw ConfigError(ConfigDiagnostic{where(private_nh, name), name, node.summary(), "must be a single value"});
-  return node.text();
-}
-
 std::vector<std::string> ros_overrides(const ros::NodeHandle& private_nh) {
   std::vector<std::string> out;
-  if (!has_ros_parameter(private_nh, "set")) return out;
+  if (!private_nh.hasParam("set")) return out;
   const ConfigNode node = ros_parameter_node(private_nh, "set");
   const auto take = [&](const ConfigNode& item) {
     if (!item.is_scalar())
@@ -87,7 +74,7 @@ std::vector<std::string> ros_overrides(const ros::NodeHandle& private_nh) {
 void apply_ros_parameters(const ros::NodeHandle& private_nh, const ParameterSchema& schema, const std::string& prefix,
                           ConfigNode& tree) {
   for (const ParameterSpec& spec : schema.specs()) {
-    if (!has_ros_parameter(private_nh, spec.name())) continue;
+    if (!private_nh.hasParam(spec.name())) continue;
     const SourceLocation at = where(private_nh, spec.name());
     ConfigLoader::set_at_path(tree, prefix.empty() ? spec.name() : prefix + "." + spec.name(),
                               ros_parameter_node(private_nh, spec.name()), at);

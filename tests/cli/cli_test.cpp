@@ -10,27 +10,16 @@
 #include <utility>
 #include <vector>
 
+#include "../support/cli_run.h"
 #include "saferpath/version.h"
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
+using Result = saferpath::test::CliResult;
 
 // Runs the command with SAFERPATH_PLUGIN_PATH unset, or set to `plugin_path` when given.
 Result run(const std::string& arguments, const std::string& plugin_path = "") {
-  const std::string env = plugin_path.empty() ? "env -u SAFERPATH_PLUGIN_PATH" : "env SAFERPATH_PLUGIN_PATH='" + plugin_path + "'";
-  const std::string command = env + " '" + std::string(SAFERPATH_CLI) + "' " + arguments + " 2>&1";
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) r.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return saferpath::test::run_cli(arguments, plugin_path);
 }
 
 std::string source(const std::string& relative) { return std::string(SAFERPATH_SOURCE_DIR) + "/" + relative; }

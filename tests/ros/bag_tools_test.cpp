@@ -2,7 +2,6 @@
 // C++ API: bag replay decides as folder replay of the same frames; the topomap keeps one frame
 // per period.
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,8 +15,8 @@
 #include <rosbag/bag.h>
 #include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
-#include <sys/wait.h>
 
+#include "../support/cli_run.h"
 #include "saferpath/ros/message_conversion.h"
 
 namespace saferpath {
@@ -25,22 +24,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string output;
-};
-
-Result run(const std::string& arguments) {
-  const std::string command = "env -u SAFERPATH_PLUGIN_PATH '" + std::string(SAFERPATH_CLI) + "' " + arguments + " 2>&1";
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  while (std::size_t n = fread(buffer, 1, sizeof(buffer), pipe)) r.output.append(buffer, n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = test::CliResult;
+Result run(const std::string& arguments) { return test::run_cli(arguments); }
 
 std::string source(const std::string& relative) { return std::string(SAFERPATH_SOURCE_DIR) + "/" + relative; }
 

@@ -293,6 +293,7 @@ TEST(RosNode, CommandsAreFiniteWithinLimitsAndStaleInputOrShutdownGiveAZeroTwist
   ASSERT_FALSE(all.empty());
   EXPECT_TRUE(is_zero(all.back().second));
   EXPECT_NE(node.log_text().find("stopped with a zero twist"), std::string::npos);
+  EXPECT_NE(node.log_text().find("0 undecodable"), std::string::npos) << node.log_text();
 }
 
 TEST(RosNode, CompressedImagesDriveTheNodeToo) {

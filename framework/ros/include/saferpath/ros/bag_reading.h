@@ -23,9 +23,6 @@ struct BagImage {
   std::string error;      // why the message did not decode (unsupported encoding, corrupt data)
 };
 
-// The topics of `bag` as "NAME (TYPE)" lines, for error messages.
-std::string describe_bag_topics(const std::string& bag);
-
 // Streams the camera messages of `topic` (sensor_msgs/Image or sensor_msgs/CompressedImage,
 // read from the connection's type) one at a time, in bag order, so a bag of any length fits in
 // memory. Throws std::runtime_error when the bag cannot be opened or has no messages on the

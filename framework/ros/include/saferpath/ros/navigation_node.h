@@ -49,16 +49,6 @@ struct NodeSetup {
 // parameters) or std::runtime_error.
 NodeSetup load_node_setup(const ros::NodeHandle& private_nh, PluginRegistry& registry);
 
-// Published counts, for tests and the log.
-struct NodeCounters {
-  std::uint64_t frames_received = 0;   // camera messages that decoded
-  std::uint64_t frames_planned = 0;    // frames the pipeline ran on
-  std::uint64_t frames_dropped = 0;    // replaced by a newer one while the planner was busy
-  std::uint64_t bad_frames = 0;        // camera messages that did not decode
-  std::uint64_t commands = 0;          // twists published
-  std::uint64_t stale_stops = 0;       // zero twists for stale or missing input
-};
-
 class NavigationNode {
  public:
   // Builds the pipeline (throws PluginError/ConfigError), subscribes and advertises on `nh`
@@ -73,12 +63,21 @@ class NavigationNode {
   NavigationNode& operator=(const NavigationNode&) = delete;
 
   // Stops both threads and publishes a zero twist (three times over 0.2 s of wall time, so a
-  // subscriber receives it before the node goes). Idempotent.
+  // subscriber receives it before the node goes), then logs what the node received and did.
+  // Idempotent.
   void stop();
 
-  NodeCounters counters() const;
-
  private:
+  // What the node received and did, logged when it stops.
+  struct Counters {
+    std::uint64_t frames_received = 0;   // camera messages that decoded
+    std::uint64_t frames_planned = 0;    // frames the pipeline ran on
+    std::uint64_t frames_dropped = 0;    // replaced by a newer one while the planner was busy
+    std::uint64_t bad_frames = 0;        // camera messages that did not decode
+    std::uint64_t commands = 0;          // twists published
+    std::uint64_t stale_stops = 0;       // zero twists for stale or missing input
+  };
+
   struct Frame {
     cv::Mat rgb;
     double stamp = 0.0;    // header stamp (receive time when zero)
@@ -124,7 +123,7 @@ class NavigationNode {
   std::uint64_t planned_sequence_ = 0;
   bool planned_any_ = false;
   std::chrono::steady_clock::time_point planned_arrival_wall_;
-  NodeCounters counters_;
+  Counters counters_;
 
   std::atomic<bool> stopping_{false};
   bool stopped_ = false;

@@ -13,17 +13,9 @@
 
 namespace saferpath::ros1 {
 
-// Whether the private parameter `name` is set.
-bool has_ros_parameter(const ros::NodeHandle& private_nh, const std::string& name);
-
 // The private parameter `name` as a config node (strings, numbers, booleans, and lists of
 // them); throws ConfigError for values a config cannot hold (a struct, binary data, a date).
 ConfigNode ros_parameter_node(const ros::NodeHandle& private_nh, const std::string& name);
-
-// The private parameter `name` as text (a string parameter, or a number written out); `fallback`
-// when unset. Throws ConfigError when it is a list or a struct.
-std::string ros_parameter_text(const ros::NodeHandle& private_nh, const std::string& name,
-                               const std::string& fallback = "");
 
 // `~set`: one "key.path=value" override, or a list of them, as on the command line.
 std::vector<std::string> ros_overrides(const ros::NodeHandle& private_nh);

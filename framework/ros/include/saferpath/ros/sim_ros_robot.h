@@ -5,9 +5,11 @@
 // (simulator → saferpath_ros → simulator) can run over ROS.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include <geometry_msgs/Twist.h>
 #include <ros/ros.h>
