@@ -5,7 +5,7 @@ project(saferpath VERSION 0.1.0 LANGUAGES CXX
 # ABI of the plugin hand-shake (framework/include/saferpath/plugin.h). Bump the major on any
 # change to a public type or interface that a compiled plugin sees; bump the minor for
 # additions that old plugins do not notice.
-set(SAFERPATH_ABI_MAJOR 7)  # 7: Refinement::unchecked_claim (a supervisor re-checks an unverified claim); 6: ParameterSchema::add_check (schemas hold their cross-field checks); 5: ScoreField::observed()
+set(SAFERPATH_ABI_MAJOR 8)  # 8: Guidance::perturbed (imperfection episodes marked for training data); 7: Refinement::unchecked_claim (a supervisor re-checks an unverified claim); 6: ParameterSchema::add_check (schemas hold their cross-field checks); 5: ScoreField::observed()
 set(SAFERPATH_ABI_MINOR 0)
 
 option(SAFERPATH_BUILD_TESTS "Build the GoogleTest suites" ON)

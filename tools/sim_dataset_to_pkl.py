@@ -4,8 +4,11 @@ visualnav-transformer's training (and tools/train_sim.py) reads.
 
   sim_dataset_to_pkl.py DATA [--check]
 
-traj_data.json: {"position": [[x, y], ...N], "yaw": [...N]} (odom frame, metres / radians).
-traj_data.pkl:  {"position": np.ndarray (N, 2) float64, "yaw": np.ndarray (N,) float64} (pickle).
+traj_data.json: {"position": [[x, y], ...N], "yaw": [...N], "perturbed": [0|1, ...N]} (odom frame,
+metres / radians; "perturbed", optional, marks the frames whose expert guidance was in an imperfection
+episode: a detour or a turn away).
+traj_data.pkl:  {"position": np.ndarray (N, 2) float64, "yaw": np.ndarray (N,) float64} (pickle), plus
+"perturbed": np.ndarray (N,) bool when the json has it (upstream's training ignores extra keys).
 
 The trajectories are those named in DATA/manifest.json "trajectories" (names or objects with a "name"),
 else every sub-folder holding a traj_data.json. Each must hold 0.jpg .. (N-1).jpg. Idempotent: a pkl
@@ -60,7 +63,7 @@ def trajectory_names(data: str) -> List[str]:
 
 
 def read_json_trajectory(folder: str):
-    """(position (N, 2), yaw (N,)) from traj_data.json, with the frames checked."""
+    """{"position": (N, 2), "yaw": (N,)[, "perturbed": (N,) bool]} from traj_data.json, frames checked."""
     path = os.path.join(folder, "traj_data.json")
     doc = load_json(path)
     if not isinstance(doc, dict) or "position" not in doc or "yaw" not in doc:
@@ -78,19 +81,25 @@ def read_json_trajectory(folder: str):
         raise Malformed(f"{path}: empty trajectory")
     if not (np.isfinite(pos).all() and np.isfinite(yaw).all()):
         raise Malformed(f"{path}: non-finite position or yaw")
+    out = {"position": pos, "yaw": yaw}
+    if "perturbed" in doc:
+        flags = doc["perturbed"]
+        if not isinstance(flags, list) or len(flags) != len(pos) or any(f not in (0, 1) for f in flags):
+            raise Malformed(f"{path}: perturbed must hold N = {len(pos)} values, each 0 or 1")
+        out["perturbed"] = np.asarray(flags, dtype=bool)
     missing = [i for i in range(len(pos)) if not os.path.isfile(os.path.join(folder, f"{i}.jpg"))]
     if missing:
         raise Malformed(f"{folder}: {len(missing)} of {len(pos)} frames missing (first {missing[0]}.jpg)")
-    return pos, yaw
+    return out
 
 
-def is_current(path: str, pos: np.ndarray, yaw: np.ndarray) -> bool:
-    """True when ``path`` already holds exactly these arrays."""
+def is_current(path: str, arrays) -> bool:
+    """True when ``path`` already holds exactly these arrays (the same keys, values and dtypes)."""
     try:
         with open(path, "rb") as f:
             old = pickle.load(f)
-        return (np.array_equal(np.asarray(old["position"]), pos) and np.array_equal(np.asarray(old["yaw"]), yaw)
-                and np.asarray(old["position"]).dtype == np.float64)
+        return set(old) == set(arrays) and all(
+            np.asarray(old[k]).dtype == v.dtype and np.array_equal(np.asarray(old[k]), v) for k, v in arrays.items())
     except Exception:  # noqa: BLE001 - any unreadable pkl is rewritten
         return False
 
@@ -106,12 +115,12 @@ def convert(data: str, check_only: bool = False, log=print) -> int:
     for name in names:
         folder = os.path.join(data, name)
         try:
-            pos, yaw = read_json_trajectory(folder)
+            arrays = read_json_trajectory(folder)
         except Malformed as e:
             problems.append(str(e))
             continue
         out = os.path.join(folder, "traj_data.pkl")
-        if is_current(out, pos, yaw):
+        if is_current(out, arrays):
             current += 1
             continue
         if check_only:
@@ -119,7 +128,7 @@ def convert(data: str, check_only: bool = False, log=print) -> int:
             continue
         tmp = out + ".tmp"
         with open(tmp, "wb") as f:
-            pickle.dump({"position": pos, "yaw": yaw}, f)
+            pickle.dump(arrays, f)
         os.replace(tmp, out)
         written += 1
     for p in problems:

@@ -75,6 +75,9 @@ def parse_args(argv):
     p.add_argument("--end-slack", type=int, default=0, help="frames ignored at each trajectory's end")
     p.add_argument("--no-negative-mining", action="store_true", help="goal offset 0 = the current frame instead of "
                                                                      "a negative from another trajectory")
+    p.add_argument("--keep-perturbed-labels", action="store_true",
+                   help="train the action head on labels that show the expert's injected motion too (detours, "
+                        "turns away: traj_data 'perturbed'); by default those samples get action mask 0")
     p.add_argument("--metric-waypoint-spacing", type=float,
                    help="metres per frame step used to normalise (default: the manifest's)")
     p.add_argument("--sample-batches", type=int, default=1,
@@ -168,7 +171,8 @@ def build_datasets(args, cfg):
     dcfg = dict(cfg, distance=up["distance"], action=up["action"])
     common = dict(waypoint_spacing=args.waypoint_spacing, end_slack=args.end_slack,
                   negative_mining=not args.no_negative_mining, seed=args.seed,
-                  metric_waypoint_spacing=args.metric_waypoint_spacing)
+                  metric_waypoint_spacing=args.metric_waypoint_spacing,
+                  mask_perturbed_actions=not args.keep_perturbed_labels)
     train_set = ds.SimNavDataset(args.data, "train", dcfg, flip_prob=args.flip_prob, **common)
     val_set = ds.SimNavDataset(args.data, "test", dcfg, flip_prob=0.0, **common)
     return train_set, val_set
@@ -196,7 +200,9 @@ def main(argv=None) -> int:
     device = torch.device(args.device)
     log = lambda msg: print(msg, flush=True)  # noqa: E731
     log(f"{args.model} preset {args.preset}: {sizes['parameters_total']:,} parameters; {len(train_set)} training and "
-        f"{len(val_set)} test samples; metric_waypoint_spacing {train_set.metric_spacing:g} m")
+        f"{len(val_set)} test samples; metric_waypoint_spacing {train_set.metric_spacing:g} m; perturbed action "
+        f"labels {'kept' if args.keep_perturbed_labels else 'masked'}: {train_set.perturbed_labels} training and "
+        f"{val_set.perturbed_labels} test samples")
 
     task = make_task(args.model, parts, cfg, device, args.seed, args.sample_batches)
     optimizer = schedule.make_optimizer(task.modules().parameters(), args.optimizer, args.lr)
@@ -258,7 +264,9 @@ def main(argv=None) -> int:
         "model": args.model, **provenance, "sizes": sizes, "parameter_count": sizes["parameters_total"],
         "config": {k: v for k, v in cfg.items()}, "upstream_training_config": up,
         "arguments": {k: v for k, v in vars(args).items()},
-        "samples": {"train": len(train_set), "test": len(val_set), "validation_subset": len(val_loader.dataset)},
+        "samples": {"train": len(train_set), "test": len(val_set), "validation_subset": len(val_loader.dataset),
+                    "perturbed_labels": {"train": train_set.perturbed_labels, "test": val_set.perturbed_labels,
+                                         "masked": not args.keep_perturbed_labels}},
         "metric_waypoint_spacing": train_set.metric_spacing, "metric_scale": metric_scale,
         "lr_schedule": plan, "steps": result["steps"], "stopped_by": result["stopped_by"], "training_time_s": round(training_s, 2),
         "step_time_median_s": result["step_time_median_s"], "epochs": result["epochs"],

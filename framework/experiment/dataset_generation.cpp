@@ -30,8 +30,8 @@ namespace saferpath::experiment {
 namespace fs = std::filesystem;
 
 // trajectory.json: every field under its own name (to_json / from_json).
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrajectorySummary, name, index, family, world_seed, attempt, frames, length, outcome,
-                                   truncated, camera_pitch, split, world)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrajectorySummary, name, index, family, world_seed, attempt, frames,
+                                   perturbed_frames, length, outcome, truncated, camera_pitch, split, world)
 
 namespace {
 
@@ -62,6 +62,7 @@ struct Frame {
   cv::Mat rgb;
   Pose2 pose;
   bool contact = false;
+  bool perturbed = false;  // the expert's guidance was in an imperfection episode
 };
 
 std::string format_index(int i) {
@@ -74,6 +75,8 @@ TrajectoryPoses poses_from_json(const nlohmann::json& j) {
   TrajectoryPoses p;
   for (const auto& xy : j.at("position")) p.position.push_back({xy.at(0).get<double>(), xy.at(1).get<double>()});
   for (const auto& y : j.at("yaw")) p.yaw.push_back(y.get<double>());
+  if (j.contains("perturbed"))
+    for (const auto& f : j.at("perturbed")) p.perturbed.push_back(f.get<int>() != 0);
   return p;
 }
 
@@ -117,6 +120,7 @@ std::vector<Frame> drive(const DatasetSpec& spec, const ProceduralWorld& generat
     f.rgb = obs.rgb;  // run_trial renders every frame into fresh buffers
     f.pose = obs.state.pose;
     f.contact = world.in_collision(obs.state.pose, robot.footprint);
+    f.perturbed = report.guidance.perturbed;
     failed += report.stage_failed ? 1 : 0;
     frames.push_back(std::move(f));
   };
@@ -224,6 +228,8 @@ std::string trajectory_json(const TrajectoryPoses& poses) {
     o << (i ? ", " : "") << "[" << poses.position[i].x << ", " << poses.position[i].y << "]";
   o << "], \"yaw\": [";
   for (std::size_t i = 0; i < poses.yaw.size(); ++i) o << (i ? ", " : "") << poses.yaw[i];
+  o << "], \"perturbed\": [";
+  for (std::size_t i = 0; i < poses.perturbed.size(); ++i) o << (i ? ", " : "") << (poses.perturbed[i] ? 1 : 0);
   o << "]}\n";
   return o.str();
 }
@@ -311,6 +317,8 @@ DatasetResult generate_dataset(const DatasetSpec& spec, const PluginRegistry& re
       if (!p.position.empty()) t.length += norm(f.pose.position() - p.position.back());
       p.position.push_back(f.pose.position());
       p.yaw.push_back(f.pose.theta);
+      p.perturbed.push_back(f.perturbed);
+      t.perturbed_frames += f.perturbed ? 1 : 0;
     }
     const fs::path staging = out / (name + ".partial-" + std::to_string(::getpid()));
     std::error_code ec;
@@ -339,11 +347,13 @@ DatasetResult generate_dataset(const DatasetSpec& spec, const PluginRegistry& re
 
   std::string train, test;
   std::map<std::string, std::pair<int, int>> per_family;  // trajectories, frames
+  int perturbed_frames = 0;
   nlohmann::json list = nlohmann::json::array();
   for (const TrajectorySummary& t : kept) {
     (t.split == "test" ? test : train) += t.name + "\n";
     per_family[t.family].first += 1;
     per_family[t.family].second += t.frames;
+    perturbed_frames += t.perturbed_frames;
     list.push_back(t);
   }
   fs::create_directories(out / "splits" / "train");
@@ -368,6 +378,7 @@ DatasetResult generate_dataset(const DatasetSpec& spec, const PluginRegistry& re
       {"camera_pitch", {spec.pitch_min, spec.pitch_max}},
       {"robot", spec.base.robot.name},
       {"families", families},
+      {"perturbed_frames", perturbed_frames},
       {"held_out", held},
       {"trajectories", list},
       {"rejected", rejected},

@@ -79,7 +79,9 @@ TEST(DatasetFiles, TrajectoryJsonAndFrameSpacingHaveKnownValues) {
   TrajectoryPoses t;
   t.position = {{0.0, 0.0}, {3.0, 4.0}, {3.0, 5.0}};
   t.yaw = {0.0, 0.5, -3.0};
-  EXPECT_EQ(trajectory_json(t), "{\"position\": [[0, 0], [3, 4], [3, 5]], \"yaw\": [0, 0.5, -3]}\n");
+  t.perturbed = {false, true, false};
+  EXPECT_EQ(trajectory_json(t),
+            "{\"position\": [[0, 0], [3, 4], [3, 5]], \"yaw\": [0, 0.5, -3], \"perturbed\": [0, 1, 0]}\n");
   TrajectoryPoses u;
   u.position = {{1.0, 1.0}, {1.0, 3.0}};
   u.yaw = {0.0, 0.0};
@@ -104,6 +106,7 @@ TEST_F(TempDir, DatasetHasTheUpstreamLayoutAndResumes) {
   EXPECT_GT(spacing, 0.05);
   EXPECT_LE(spacing, 0.13 + 1e-9);
   std::set<std::string> names;
+  int perturbed_frames = 0;
   for (const auto& t : manifest.at("trajectories")) {
     const std::string name = t.at("name");
     names.insert(name);
@@ -111,7 +114,12 @@ TEST_F(TempDir, DatasetHasTheUpstreamLayoutAndResumes) {
     const nlohmann::json poses = nlohmann::json::parse(test::file_text(folder / "traj_data.json"));
     const std::size_t n = poses.at("position").size();
     EXPECT_EQ(poses.at("yaw").size(), n);
+    EXPECT_EQ(poses.at("perturbed").size(), n);
     EXPECT_EQ(static_cast<std::size_t>(t.at("frames").get<int>()), n);
+    int marked = 0;
+    for (const auto& f : poses.at("perturbed")) marked += f.get<int>();
+    EXPECT_EQ(t.at("perturbed_frames").get<int>(), marked);
+    perturbed_frames += marked;
     EXPECT_GE(n, 12u);
     // Pose known answers: the first frame is the generated start, the trajectory
     // ends within the goal tolerance plus one frame of travel of the generated goal, and
@@ -139,6 +147,9 @@ TEST_F(TempDir, DatasetHasTheUpstreamLayoutAndResumes) {
     EXPECT_TRUE(fs::exists(folder / "scene.yaml"));
   }
   EXPECT_EQ(names.size(), 3u);
+  // sim_nav's expert detours about once per 8 s for 2 s: some frames are marked, most are not.
+  EXPECT_EQ(manifest.at("perturbed_frames").get<int>(), perturbed_frames);
+  EXPECT_GT(perturbed_frames, 0);
   // Every trajectory is in exactly one split.
   std::set<std::string> listed;
   for (const char* split : {"train", "test"}) {

@@ -343,6 +343,7 @@ TEST_F(RouteGuidanceTest, LateralNoiseHasTheConfiguredStatistics) {
     ASSERT_EQ(out.trajectory.size(), 3u);
     EXPECT_NEAR(out.trajectory.poses[0].y, 0.0, 0.0);
     EXPECT_NEAR(out.trajectory.poses[1].y, out.trajectory.poses[2].y, 1e-9);  // a lateral shift
+    EXPECT_FALSE(out.perturbed);  // continuous noise is not an episode
     e.push_back(out.trajectory.poses[1].y);
   }
   const double mean = std::accumulate(e.begin(), e.end(), 0.0) / n;
@@ -366,6 +367,7 @@ TEST_F(RouteGuidanceTest, DetoursHaveTheConfiguredRateDurationAndShift) {
     ASSERT_EQ(out.trajectory.size(), 3u);
     const double y = out.trajectory.poses[1].y;
     EXPECT_NEAR(out.trajectory.poses[2].y, y, 1e-9);  // a lateral shift of the whole guidance
+    EXPECT_EQ(out.perturbed, y != 0.0);                // marked exactly while a detour lasts
     if (y != 0.0) {
       EXPECT_GE(std::abs(y), 0.15 - 1e-12);
       EXPECT_LE(std::abs(y), 0.3 + 1e-12);
@@ -405,6 +407,7 @@ TEST_F(RouteGuidanceTest, TurnsAwayRotateTheGuidanceAboutTheRobotAtTheConfigured
     EXPECT_NEAR(norm(p), norm(ahead), 1e-9);  // a rotation about the robot: distances kept
     const double angle = std::atan2(p.y, p.x) - std::atan2(ahead.y, ahead.x);
     const double a = std::atan2(std::sin(angle), std::cos(angle));
+    EXPECT_EQ(out.perturbed, std::abs(a) > 1e-9);  // marked exactly while a turn lasts
     if (std::abs(a) > 1e-9) {
       EXPECT_GE(std::abs(a), 1.5 - 1e-9);
       if (previous == 0.0) ++turns;

@@ -5,7 +5,8 @@ Run from the repository root:  /usr/bin/python3 -m unittest tests/python/test_tr
 
 A synthetic dataset in the simulator's layout (4 trajectories of 20 frames, random-colour 96x96
 images): a straight line along +x with yaw 0, the same motion along +y with yaw pi/2, a left
-arc with yaw along the tangent, and a straight line along -x with yaw pi.
+arc with yaw along the tangent, and a straight line along -x with yaw pi. The first marks frames
+12 and 13 as perturbed (an imperfection episode of the expert); the others have no "perturbed" key.
 """
 
 import json
@@ -31,6 +32,7 @@ from saferpath_models.training import schedule  # noqa: E402
 
 SPACING = 0.25
 FRAMES = 20
+PERTURBED = {"straight_x": (12, 13)}
 
 
 def trajectories():
@@ -58,8 +60,11 @@ def write_dataset(root: str, seed: int = 3) -> None:
             img = np.clip(base + rng.randint(-40, 40, (96, 96, 3)), 0, 255).astype(np.uint8)
             cv2.rectangle(img, (i * 4 % 80, 30), (i * 4 % 80 + 16, 60), (255, 255, 255), -1)
             cv2.imwrite(os.path.join(folder, f"{i}.jpg"), img)
+        doc = {"position": pos.tolist(), "yaw": yaw.tolist()}
+        if name in PERTURBED:
+            doc["perturbed"] = [int(i in PERTURBED[name]) for i in range(len(pos))]
         with open(os.path.join(folder, "traj_data.json"), "w") as f:
-            json.dump({"position": pos.tolist(), "yaw": yaw.tolist()}, f)
+            json.dump(doc, f)
     manifest = {"format": "visualnav-transformer", "frame_rate": 2.0, "metric_waypoint_spacing": SPACING,
                 "image_size": [96, 96], "seed": seed, "trajectories": list(trajs)}
     with open(os.path.join(root, "manifest.json"), "w") as f:
@@ -119,6 +124,11 @@ class TrainSimTest(unittest.TestCase):
         self.assertEqual(d["position"].shape, (FRAMES, 2))
         self.assertEqual(d["position"].dtype, np.float64)
         self.assertEqual(d["yaw"].shape, (FRAMES,))
+        self.assertNotIn("perturbed", d)
+        with open(os.path.join(self.data, "straight_x", "traj_data.pkl"), "rb") as f:
+            marked = pickle.load(f)["perturbed"]
+        self.assertEqual(marked.dtype, bool)
+        self.assertEqual(np.flatnonzero(marked).tolist(), [12, 13])
         mtime = os.path.getmtime(path)
         r = subprocess.run([sys.executable, os.path.join(TOOLS, "sim_dataset_to_pkl.py"), self.data],
                            capture_output=True, text=True, env=env())
@@ -195,6 +205,30 @@ class TrainSimTest(unittest.TestCase):
                 self.assertEqual(mask, float(0 < dist < 10))
         self.assertGreater(seen_neg, 0)
         self.assertGreater(seen_pos, 0)
+
+    def test_perturbed_labels_have_action_mask_zero(self):
+        # Horizon 5, spacing 1: the label of t shows the motion of frames t .. t + 4, so with frames 12
+        # and 13 perturbed the samples t = 8 .. 13 lose their action label and keep their distance.
+        for masking in (True, False):
+            d = ds.SimNavDataset(self.data, "train", dict(
+                image_size=[85, 64], context_size=2, len_traj_pred=5, learn_angle=True,
+                distance={"min_dist_cat": 0, "max_dist_cat": 20}, action={"min_dist_cat": 0, "max_dist_cat": 10}),
+                seed=1, mask_perturbed_actions=masking)
+            self.assertEqual(d.perturbed_labels, 6)
+            for t in range(2, FRAMES - 5):
+                self.assertEqual(d.label_perturbed("straight_x", t), 8 <= t <= 13, t)
+                i = self.find(d, "straight_x", t)
+                for s in range(20):
+                    _, _, _, dist, _, mask, neg = d.item(i, np.random.default_rng(s))
+                    usable = 0 < dist < 10 and not neg
+                    self.assertEqual(mask, float(usable and not (masking and 8 <= t <= 13)), (t, s, masking))
+        # With waypoint spacing 2 the label of t spans frames t .. t + 9: t = 3 .. 13 (within the index).
+        d2 = ds.SimNavDataset(self.data, "train", dict(
+            image_size=[85, 64], context_size=1, len_traj_pred=5, learn_angle=True,
+            distance={"min_dist_cat": 0, "max_dist_cat": 20}, action={"min_dist_cat": 0, "max_dist_cat": 10}),
+            waypoint_spacing=2, seed=1)
+        marked = [t for name, t in d2.index if name == "straight_x" and d2.label_perturbed(name, t)]
+        self.assertEqual(marked, [t for t in range(2, FRAMES - 10) if 3 <= t <= 13])
 
     def test_negative_comes_from_another_trajectory(self):
         d = self.make("train")

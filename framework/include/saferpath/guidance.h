@@ -30,6 +30,10 @@ struct Guidance {
   SampleChoice sample_choice = SampleChoice::kAsProposed;
   int chosen_sample = -1;           // index in `samples` of `trajectory`; -1 = none of them
   bool goal_reached = false;        // the source believes the goal has been reached
+  bool perturbed = false;           // a deliberate imperfection episode (route's detours and turns
+                                    // away, for training data) shaped this proposal: it is not the
+                                    // source's best guess, and dataset writers mark the frame so that
+                                    // the motion it causes is not taught as an action label
   std::string source;               // plugin name, filled by the pipeline
   std::string message;              // human-readable detail
 };

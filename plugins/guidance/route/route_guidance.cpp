@@ -91,13 +91,17 @@ class RouteGuidance final : public GuidanceSource {
       return g;
     }
     const double step = time_step(observation.time);
-    const double offset = lateral_.step(step, noise_rng_) + detour_.step(step);
-    const double rotation = heading_bias_ + spin_.step(step);
+    const double detour = detour_.step(step);
+    const double turn = spin_.step(step);
+    const double offset = lateral_.step(step, noise_rng_) + detour;
+    const double rotation = heading_bias_ + turn;
     const bool dropped = drop_probability_ > 0.0 && uniform_(drop_rng_) < drop_probability_;
     const Pose2 source_pose = delayed_pose(observation.time, pose);
 
     follower_->advance(source_pose.position(), search_window_);
     g.goal_reached = norm(pose.position() - *mission_->goal) <= mission_->goal_tolerance;
+    // Episodes only: the continuous imperfections (lateral_noise, heading_bias) are not marked.
+    g.perturbed = detour != 0.0 || turn != 0.0;
     if (dropped) {
       g.status = Guidance::Status::kNoGuidance;
       g.message = "frame dropped (simulated imperfection drop_probability)";

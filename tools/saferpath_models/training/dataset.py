@@ -8,9 +8,18 @@ waypoint_spacing) holds: the context frames t - context*ws, ..., t (oldest first
 offset ~ U{min_dist_cat .. min(max_dist_cat, (N-1-t) // ws)} steps ahead, offset 0 being a negative
 (a frame of another trajectory, distance label max_dist_cat) under negative mining; the distance label
 (the offset in steps); the action label (labels.nav_actions, yaw as (cos, sin) when learn_angle); the goal
-position; the action mask (min_action < distance < max_action and not negative). Random choices come
+position; the action mask (min_action < distance < max_action and not negative, and, with
+``mask_perturbed_actions``, not a perturbed label: see below). Random choices come
 from a generator seeded by (seed, epoch, index), so an epoch is reproducible and a validation pass
 (epoch 0 always) sees the same goals every time.
+
+Perturbed labels: a trajectory's traj_data.pkl may hold "perturbed" (N,) bool, the frames whose
+expert guidance was in an imperfection episode (a detour or a turn away, docs/models.md section 8). The
+robot's motion from frame k to k + 1 follows the decision of frame k, so the action label of time t (the
+poses t + ws, ..., t + len_traj_pred * ws) shows injected motion when any frame t .. t + len_traj_pred * ws
+- 1 is perturbed. Such samples keep their distance label (and their images: the perturbed states are
+the point of noise injection) but get action mask 0, so the model learns the expert's recovery from those
+states and never the perturbation itself.
 
 Images are what the C++ plugins feed: RGB, cv2.resize(INTER_AREA) to the network size, kept as uint8;
 ``normalize_images`` does /255 and the ImageNet mean/std on a batch. Optional horizontal flip
@@ -64,7 +73,8 @@ def read_split(data_dir: str, split: str) -> List[str]:
 
 
 def load_trajectory(data_dir: str, name: str) -> Dict[str, np.ndarray]:
-    """traj_data.pkl of one trajectory, checked: position (N, 2), yaw (N,), N >= 1, N frames present."""
+    """traj_data.pkl of one trajectory, checked: position (N, 2), yaw (N,), N >= 1, N frames present;
+    "perturbed" (N,) bool, all False when the file has none."""
     path = os.path.join(data_dir, name, "traj_data.pkl")
     if not os.path.isfile(path):
         raise DatasetError(f"{path}: missing (run tools/sim_dataset_to_pkl.py {data_dir})")
@@ -77,7 +87,11 @@ def load_trajectory(data_dir: str, name: str) -> Dict[str, np.ndarray]:
     last = os.path.join(data_dir, name, f"{len(pos) - 1}.jpg")
     if not os.path.isfile(last):
         raise DatasetError(f"{last}: missing ({len(pos)} poses in traj_data.pkl)")
-    return {"position": pos, "yaw": yaw}
+    perturbed = np.asarray(data.get("perturbed", np.zeros(len(pos), dtype=bool))).reshape(-1)
+    if len(perturbed) != len(pos) or perturbed.dtype != bool:
+        raise DatasetError(f"{path}: perturbed must be (N,) bool with N = {len(pos)}, got {perturbed.shape} "
+                           f"{perturbed.dtype}")
+    return {"position": pos, "yaw": yaw, "perturbed": perturbed}
 
 
 def normalize_images(images: torch.Tensor) -> torch.Tensor:
@@ -94,9 +108,10 @@ class SimNavDataset(Dataset):
 
     def __init__(self, data_dir: str, split: str, cfg: Dict, waypoint_spacing: int = 1, end_slack: int = 0,
                  negative_mining: bool = True, normalize: bool = True, flip_prob: float = 0.0, seed: int = 0,
-                 metric_waypoint_spacing: float = None):
+                 metric_waypoint_spacing: float = None, mask_perturbed_actions: bool = True):
         """``cfg``: image_size [W, H], context_size, len_traj_pred, learn_angle, and the upstream
-        ``distance`` / ``action`` dicts with min_dist_cat / max_dist_cat."""
+        ``distance`` / ``action`` dicts with min_dist_cat / max_dist_cat. ``mask_perturbed_actions``:
+        action mask 0 where the label shows injected motion (module docstring)."""
         self.data_dir = data_dir
         self.manifest = read_manifest(data_dir)
         self.names = read_split(data_dir, split)
@@ -115,8 +130,10 @@ class SimNavDataset(Dataset):
         self.flip_prob = float(flip_prob)
         self.seed = int(seed)
         self.epoch = 0
+        self.mask_perturbed_actions = bool(mask_perturbed_actions)
         self._cache: Dict[Tuple[str, int], np.ndarray] = {}
         self.index = self._build_index()
+        self.perturbed_labels = sum(self.label_perturbed(name, t) for name, t in self.index)
         if not self.index:
             raise DatasetError(f"{data_dir} split {split}: no sample fits (trajectories shorter than "
                                f"{self.context * self.ws + self.horizon * self.ws + self.end_slack + 1} frames)")
@@ -129,6 +146,11 @@ class SimNavDataset(Dataset):
             for t in range(self.context * self.ws, n - self.end_slack - self.horizon * self.ws):
                 index.append((name, t))
         return index
+
+    def label_perturbed(self, name: str, t: int) -> bool:
+        """True when a frame t .. t + len_traj_pred * ws - 1 of ``name`` is perturbed (module docstring)."""
+        flags = self.trajectories[name]["perturbed"]
+        return bool(flags[t:t + self.horizon * self.ws].any())
 
     def set_epoch(self, epoch: int) -> None:
         """Selects the random stream of an epoch (goals, negatives, flips)."""
@@ -178,7 +200,8 @@ class SimNavDataset(Dataset):
             goal_pos = goal_pos * np.array([1.0, -1.0])
         if self.learn_angle:
             actions = labels.angle_to_cos_sin(actions)
-        mask = float(self.min_action < distance < self.max_action and not negative)
+        perturbed = self.mask_perturbed_actions and self.label_perturbed(name, t)
+        mask = float(self.min_action < distance < self.max_action and not negative and not perturbed)
         obs = np.concatenate([f.transpose(2, 0, 1) for f in frames], axis=0)
         return obs, np.ascontiguousarray(goal.transpose(2, 0, 1)), actions, distance, goal_pos, mask, negative
 

@@ -51,6 +51,7 @@ struct TrajectorySummary {
   std::uint64_t world_seed = 0;
   int attempt = 0;         // worlds rejected before this one
   int frames = 0;
+  int perturbed_frames = 0;  // frames whose expert guidance was in an imperfection episode
   double length = 0.0;     // metres between the first and the last kept frame, along the path
   std::string outcome;     // the expert's outcome (success, collision, stuck, timeout)
   bool truncated = false;  // frames before a contact were dropped
@@ -63,9 +64,12 @@ struct TrajectorySummary {
 struct TrajectoryPoses {
   std::vector<Point2> position;  // metres
   std::vector<double> yaw;       // radians
+  std::vector<bool> perturbed;   // per frame: the expert's guidance was in an imperfection episode
+                                 // (Guidance::perturbed); empty in files written before it existed
 };
 
-// The JSON text of traj_data.json: {"position": [[x, y], ...], "yaw": [...]}, 9 significant digits.
+// The JSON text of traj_data.json: {"position": [[x, y], ...], "yaw": [...], "perturbed": [0|1, ...]},
+// 9 significant digits.
 std::string trajectory_json(const TrajectoryPoses& poses);
 
 // Mean distance between consecutive frames over every trajectory (upstream's
