@@ -196,9 +196,11 @@ TEST(Cli, ASignalEndsARunWithItsFinishedTrialsSavedAndTheResumeCommand) {
   const fs::path out = fs::temp_directory_path() / "saferpath_cli_interrupted";
   fs::remove_all(out);
   const std::string experiment = source("configs/experiments/smoke_corridor.yaml");
-  // SIGTERM after 3 s of a run that takes far longer.
+  // SIGTERM 2 s after the run has created its results folder (its handlers are installed by then,
+  // however slowly a loaded machine loads the plugins), in a run that takes far longer.
   const Result r = run("run " + experiment + " --trials 40 --jobs 2 --quiet --out " + out.string() +
-                       " --set seed=21 2>&1 & pid=$!; sleep 3; kill -TERM $pid; wait $pid; echo \"exit=$?\"");
+                       " --set seed=21 2>&1 & pid=$!; for i in $(seq 600); do [ -d " + out.string() +
+                       " ] && break; sleep 0.1; done; sleep 2; kill -TERM $pid; wait $pid; echo \"exit=$?\"");
   EXPECT_NE(r.output.find("exit=143"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("interrupted by SIGTERM"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("saferpath run " + experiment + " --trials 40 --set seed=21 --out " + out.string() +
