@@ -38,7 +38,7 @@ add_dependencies(mpc_tracker_tests saferpath_tracker_mpc)
 saferpath_add_test(pipeline_tests LABELS core
   SOURCES pipeline/pipeline_test.cpp)
 saferpath_add_test(cli_tests LABELS core
-  SOURCES cli/cli_test.cpp)
+  SOURCES cli/cli_test.cpp LINK saferpath::experiment)
 add_dependencies(cli_tests saferpath saferpath_plugins)
 
 # The generated configuration reference must match docs/configuration.md.
@@ -162,7 +162,7 @@ if(SAFERPATH_ROS_FOUND)
   target_compile_definitions(ros_node_tests PRIVATE SAFERPATH_BUILD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
   add_dependencies(ros_node_tests saferpath_ros saferpath_sim_ros saferpath_plugins)
   saferpath_add_test(ros_bag_tests LABELS ros SOURCES ros/bag_tools_test.cpp ros/message_conversion_test.cpp
-                     LINK saferpath_ros_support opencv_imgcodecs opencv_imgproc)
+                     LINK saferpath_ros_support saferpath::experiment opencv_imgcodecs opencv_imgproc)
   add_dependencies(ros_bag_tests saferpath saferpath_plugins)
   add_test(NAME ros.launch_files_resolve
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/launch_files_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

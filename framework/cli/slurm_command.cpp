@@ -1,12 +1,9 @@
 // saferpath slurm EXPERIMENT --shards N --out DIR: the experiment as a Slurm array job of N
 // shards and a merge job that depends on them (docs/experiments.md, "Running on a cluster").
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <cctype>
 #include <chrono>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -26,26 +23,12 @@ namespace saferpath::cli {
 namespace {
 
 namespace fs = std::filesystem;
+using experiment::run_shell;
 using experiment::shell_word;
+using experiment::ShellOutput;
 
 // How often --wait asks the scheduler.
 constexpr std::chrono::seconds kPollPeriod{2};
-
-struct CommandOutput {
-  int status = -1;     // exit status, -1 when it could not run or was killed
-  std::string output;  // stdout and stderr
-};
-
-CommandOutput run_shell(const std::string& command) {
-  CommandOutput r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) r.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 std::string trimmed(const std::string& text) {
   const std::size_t a = text.find_first_not_of(" \t\r\n"), b = text.find_last_not_of(" \t\r\n");
@@ -54,7 +37,7 @@ std::string trimmed(const std::string& text) {
 
 // Submits a script; returns its job id (sbatch --parsable prints "ID" or "ID;CLUSTER").
 std::string submit(const std::string& options, const fs::path& script) {
-  const CommandOutput r = run_shell("sbatch --parsable " + options + shell_word(script.string()));
+  const ShellOutput r = run_shell("sbatch --parsable " + options + shell_word(script.string()));
   const std::string id = trimmed(r.output.substr(0, r.output.find(';')));
   if (r.status != 0 || id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
     throw std::runtime_error("sbatch could not submit " + script.string() + " (exit " + std::to_string(r.status) +
@@ -79,7 +62,7 @@ std::string unfinished_shards(const std::string& out_dir, int shards) {
 // the merge can never start because a shard failed.
 bool wait_for(const std::string& array_id, const std::string& merge_id) {
   while (true) {
-    const CommandOutput q = run_shell("squeue -h -o '%F|%T|%r'");
+    const ShellOutput q = run_shell("squeue -h -o '%F|%T|%r'");
     if (q.status != 0) throw std::runtime_error("squeue failed while waiting: " + trimmed(q.output));
     bool listed = false;
     std::istringstream lines(q.output);

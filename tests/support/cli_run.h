@@ -1,11 +1,9 @@
 #pragma once
 // Runs the `saferpath` command of the build (SAFERPATH_CLI) for tests of its output and exit codes.
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <string>
+
+#include "saferpath/experiment/shell_words.h"
 
 namespace saferpath::test {
 
@@ -19,15 +17,8 @@ struct CliResult {
 inline CliResult run_cli(const std::string& arguments, const std::string& plugin_path = "") {
   const std::string env =
       plugin_path.empty() ? "env -u SAFERPATH_PLUGIN_PATH" : "env SAFERPATH_PLUGIN_PATH='" + plugin_path + "'";
-  const std::string command = env + " '" + std::string(SAFERPATH_CLI) + "' " + arguments + " 2>&1";
-  CliResult r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) r.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const experiment::ShellOutput r = experiment::run_shell(env + " '" + std::string(SAFERPATH_CLI) + "' " + arguments);
+  return {r.status, r.output};
 }
 
 }  // namespace saferpath::test

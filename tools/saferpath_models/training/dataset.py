@@ -133,7 +133,8 @@ class SimNavDataset(Dataset):
         self.mask_perturbed_actions = bool(mask_perturbed_actions)
         self._cache: Dict[Tuple[str, int], np.ndarray] = {}
         self.index = self._build_index()
-        self.perturbed_labels = sum(self.label_perturbed(name, t) for name, t in self.index)
+        self._perturbed = np.array([self.label_perturbed(name, t) for name, t in self.index], dtype=bool)
+        self.perturbed_labels = int(self._perturbed.sum())
         if not self.index:
             raise DatasetError(f"{data_dir} split {split}: no sample fits (trajectories shorter than "
                                f"{self.context * self.ws + self.horizon * self.ws + self.end_slack + 1} frames)")
@@ -200,7 +201,7 @@ class SimNavDataset(Dataset):
             goal_pos = goal_pos * np.array([1.0, -1.0])
         if self.learn_angle:
             actions = labels.angle_to_cos_sin(actions)
-        perturbed = self.mask_perturbed_actions and self.label_perturbed(name, t)
+        perturbed = self.mask_perturbed_actions and self._perturbed[i]
         mask = float(self.min_action < distance < self.max_action and not negative and not perturbed)
         obs = np.concatenate([f.transpose(2, 0, 1) for f in frames], axis=0)
         return obs, np.ascontiguousarray(goal.transpose(2, 0, 1)), actions, distance, goal_pos, mask, negative
