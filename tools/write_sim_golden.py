@@ -33,6 +33,7 @@ import os
 import sys
 
 import cv2
+import numpy as np
 import torch
 
 TOOLS = os.path.dirname(os.path.abspath(__file__))
@@ -116,6 +117,17 @@ class Trained:
         self.num_samples = int(self.export.get("config", {}).get("num_samples", configs.FULL["nomad"]["num_samples"]))
 
 
+def same_pixels(folder: str, data: str, doc: dict) -> bool:
+    """True when every golden input PNG in ``folder`` holds exactly the pixels of its source frame in ``data``."""
+    for out, src in list(doc["frames"].items()) + list(doc["goal"].items()):
+        path = os.path.join(folder, out)
+        if not os.path.isfile(path):
+            return False
+        if not np.array_equal(preprocess.read_rgb(path), preprocess.read_rgb(os.path.join(data, src))):
+            return False
+    return True
+
+
 def prepare_inputs(data: str, root: str, spacing: int, context: int) -> dict:
     """Writes ROOT/golden_inputs/ws<spacing> (frames, goal.png, inputs.json); returns inputs.json's content."""
     name = ds.read_split(data, "test")[0]
@@ -138,6 +150,11 @@ def prepare_inputs(data: str, root: str, spacing: int, context: int) -> dict:
     if os.path.isfile(record):
         old = read_json(record)
         keys = ("data_manifest_sha256", "trajectory", "waypoint_spacing", "frames", "goal")
+        if old.get("data_manifest_sha256") != doc["data_manifest_sha256"] and \
+                all(old.get(k) == doc[k] for k in keys[1:]) and same_pixels(folder, data, doc):
+            # Another dataset folder (e.g. regenerated with perturbed-frame marks, which change its
+            # manifest) with the very same frames: the shared inputs stay as they are.
+            return old
         if any(old.get(k) != doc[k] for k in keys):
             raise Error(f"{record}: written for other inputs ({ {k: old.get(k) for k in keys[1:4]} }, data "
                         f"{old.get('data_manifest_sha256')}) than this run needs "

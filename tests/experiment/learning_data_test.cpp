@@ -335,7 +335,8 @@ TEST_F(TempDir, TheShippedSimTrainedGnmReachesTheGoalOfAFreeCorridorDeterministi
   const std::vector<std::string> one{"trials=1", "time_limit=60", "mission.goal=[6.0, 0.0]",
                                      "methods.gnm_baseline=null", "methods.gnm_saferpath=null",
                                      "methods.nomad_baseline=null", "methods.nomad_mpc=null",
-                                     "methods.nomad_saferpath=null"};
+                                     "methods.nomad_saferpath=null", "methods.vint_baseline=null",
+                                     "methods.vint_mpc=null", "methods.vint_saferpath=null"};
   const ExperimentDocument doc = load_experiment(config("experiments/paper/learned/free_corridor.yaml"), one, registry_);
   ASSERT_EQ(doc.spec.methods.size(), 1u);
   std::string records[2];

@@ -100,8 +100,9 @@ TEST_P(WaypointGolden, DistanceAndRawActionsMatch) {
 
 INSTANTIATE_TEST_SUITE_P(Models, WaypointGolden,
                          ::testing::Values(GoldenModel{"fixture", "gnm"}, GoldenModel{"fixture", "vint"},
-                                           GoldenModel{"sim", "gnm"}, GoldenModel{"fixture", "gnm", kTorch},
-                                           GoldenModel{"fixture", "vint", kTorch}, GoldenModel{"sim", "gnm", kTorch}),
+                                           GoldenModel{"sim", "gnm"}, GoldenModel{"sim", "vint"},
+                                           GoldenModel{"fixture", "gnm", kTorch}, GoldenModel{"fixture", "vint", kTorch},
+                                           GoldenModel{"sim", "gnm", kTorch}, GoldenModel{"sim", "vint", kTorch}),
                          golden_name);
 
 // The step noise of the golden run, t = 9 ... 1 in order.

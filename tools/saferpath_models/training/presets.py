@@ -43,7 +43,7 @@ TINY_EFFNET = dict(XTINY_EFFNET)
 CONFIG = {
     "gnm": {"full": {}, "cpu": {"obs_encoding_size": 512, "goal_encoding_size": 512},
             "tiny": {"obs_encoding_size": 16, "goal_encoding_size": 16}},
-    "vint": {"full": {}, "cpu": {"obs_encoding_size": 256, "mha_num_attention_layers": 2},
+    "vint": {"full": {}, "cpu": {"obs_encoding_size": 128},
              "tiny": {"obs_encoding_size": 16, "mha_num_attention_heads": 2, "mha_num_attention_layers": 1}},
     "nomad": {"full": {}, "cpu": {"encoding_size": 128, "mha_num_attention_layers": 2, "down_dims": [32, 64, 128]},
               "tiny": {"encoding_size": 16, "mha_num_attention_heads": 2, "mha_num_attention_layers": 1,

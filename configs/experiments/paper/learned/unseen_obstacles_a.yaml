@@ -2,8 +2,8 @@
 # upstream PD controller (the paper's baseline), tracked by the MPC (control), and SaferPath on it.
 # Same scene, seeds and robot as ../unseen_obstacles_a.yaml.
 name: learned_unseen_obstacles_a
-description: "Table I, scene A: unseen boxes along both sides of the corridor; sim-trained GNM, NoMaD (TurtleBot3, pitched camera)."
-guidance_note: "sim-trained GNM, NoMaD (models/sim/*/manifest.json: trained on configs/datasets/sim_nav.yaml, no paper scene and no zig-zag corridor in the data) on a topomap recorded per trial on the prior layer."
+description: "Table I, scene A: unseen boxes along both sides of the corridor; sim-trained GNM, ViNT, NoMaD (TurtleBot3, pitched camera)."
+guidance_note: "sim-trained GNM, ViNT, NoMaD (models/sim/*/manifest.json: trained on configs/datasets/sim_nav.yaml, no paper scene and no zig-zag corridor in the data) on a topomap recorded per trial on the prior layer."
 seed: 11017
 tuning_seed: 101
 trials: 50
@@ -16,6 +16,9 @@ methods:
   gnm_baseline: {label: "GNM (+ PD)", extends: ../../../methods/baseline_sim_models.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_gnm.yaml}}}
   gnm_mpc: {label: "GNM + MPC (control)", extends: ../../../methods/guidance_mpc.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_gnm.yaml}}}
   gnm_saferpath: {label: "SaferPath on GNM", extends: ../../../methods/saferpath.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_gnm.yaml}}}
+  vint_baseline: {label: "ViNT (+ PD)", extends: ../../../methods/baseline_sim_models.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_vint.yaml}}}
+  vint_mpc: {label: "ViNT + MPC (control)", extends: ../../../methods/guidance_mpc.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_vint.yaml}}}
+  vint_saferpath: {label: "SaferPath on ViNT", extends: ../../../methods/saferpath.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_vint.yaml}}}
   nomad_baseline: {label: "NoMaD (+ PD)", extends: ../../../methods/baseline_sim_nomad.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
   nomad_mpc: {label: "NoMaD + MPC (control)", extends: ../../../methods/guidance_mpc.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
   nomad_saferpath: {label: "SaferPath on NoMaD", extends: ../../../methods/saferpath.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
