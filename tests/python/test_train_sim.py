@@ -301,6 +301,32 @@ class TrainSimTest(unittest.TestCase):
         self.assertEqual(export["config"]["action_stats"], {"min": [-2.5, -4.0], "max": [5.0, 4.0]})
         self.assertIn("uc_action_loss", metrics["final_validation"])
 
+    def test_golden_inputs_are_shared_by_dataset_copies_with_the_same_frames(self):
+        import write_sim_golden as wsg
+        root = os.path.join(self.tmp, "golden_root")
+        first = wsg.prepare_inputs(self.data, root, 1, 5)
+        self.assertEqual(sorted(first["frames"]), [f"frame_{i}.png" for i in range(6)])
+        self.assertEqual(first["goal"], {"goal.png": "straight_y/13.jpg"})
+        # A copy whose manifest differs (e.g. regenerated with perturbed marks), same frames: accepted,
+        # and the shared record still names the first dataset.
+        copy = os.path.join(self.tmp, "data_copy")
+        shutil.copytree(self.data, copy)
+        with open(os.path.join(copy, "manifest.json")) as f:
+            manifest = json.load(f)
+        manifest["perturbed_frames"] = 2
+        with open(os.path.join(copy, "manifest.json"), "w") as f:
+            json.dump(manifest, f)
+        again = wsg.prepare_inputs(copy, root, 1, 5)
+        self.assertEqual(again["data_manifest_sha256"], first["data_manifest_sha256"])
+        self.assertEqual(again["data_dir"], os.path.abspath(self.data))
+        # One frame with other pixels: refused, the inputs stay as they were.
+        img = cv2.imread(os.path.join(copy, "straight_y", "3.jpg"))
+        cv2.imwrite(os.path.join(copy, "straight_y", "3.jpg"), 255 - img)
+        with self.assertRaises(wsg.Error):
+            wsg.prepare_inputs(copy, root, 1, 5)
+        with open(os.path.join(root, first["folder"], "inputs.json")) as f:
+            self.assertEqual(json.load(f)["data_dir"], os.path.abspath(self.data))
+
 
 if __name__ == "__main__":
     unittest.main()
