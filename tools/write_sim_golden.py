@@ -19,8 +19,9 @@ metrics.json, C = the largest context_size of gnm/vint/nomad and of the given mo
 frames do not depend on which models are passed) and goal.png = frame C*ws + 8*ws. Each golden.json
 lists the frames its model sees, oldest first (its context_size + 1 newest of them). Every image path in
 golden.json is relative to ROOT; graph file names are relative to MODEL_DIR (as in the fixtures).
-golden_inputs/ws<ws>/inputs.json records where the frames came from; a later run that would write different
-frames stops (exit 2) rather than break the golden.json files of the other models.
+golden_inputs/ws<ws>/inputs.json records where the frames came from; a later run reuses them when its data
+holds the same frames pixel for pixel (any dataset folder: a copy, or one regenerated with perturbed-frame
+marks), and stops (exit 2) when it would need different ones, rather than break the other models' golden.json.
 
 The exported graphs in MODEL_DIR are run with OpenCV's DNN module on the golden inputs. Exit status:
 0 = every difference within its tolerance; 1 = at least one is not (golden.json is still written);
@@ -148,18 +149,18 @@ def prepare_inputs(data: str, root: str, spacing: int, context: int) -> dict:
     folder = os.path.join(root, doc["folder"])
     record = os.path.join(folder, "inputs.json")
     if os.path.isfile(record):
+        # The inputs are shared by every golden.json beside them, so a later run must see the very same
+        # frames, pixel for pixel; the dataset folder may differ (a copy, or one regenerated with
+        # perturbed-frame marks, whose manifest then differs). The record keeps naming the first.
         old = read_json(record)
-        keys = ("data_manifest_sha256", "trajectory", "waypoint_spacing", "frames", "goal")
-        if old.get("data_manifest_sha256") != doc["data_manifest_sha256"] and \
-                all(old.get(k) == doc[k] for k in keys[1:]) and same_pixels(folder, data, doc):
-            # Another dataset folder (e.g. regenerated with perturbed-frame marks, which change its
-            # manifest) with the very same frames: the shared inputs stay as they are.
-            return old
-        if any(old.get(k) != doc[k] for k in keys):
-            raise Error(f"{record}: written for other inputs ({ {k: old.get(k) for k in keys[1:4]} }, data "
+        keys = ("trajectory", "waypoint_spacing", "frames", "goal")
+        if any(old.get(k) != doc[k] for k in keys) or not same_pixels(folder, data, doc):
+            raise Error(f"{record}: written for other inputs ({ {k: old.get(k) for k in keys[:3]} }, data "
                         f"{old.get('data_manifest_sha256')}) than this run needs "
-                        f"({ {k: doc[k] for k in keys[1:4]} }, data {doc['data_manifest_sha256']}); the golden.json "
-                        f"files beside it refer to them. Remove {folder} and rerun for every model of {root}")
+                        f"({ {k: doc[k] for k in keys[:3]} }, data {doc['data_manifest_sha256']}; or the same "
+                        f"frames with other pixels); the golden.json files beside it refer to them. Remove "
+                        f"{folder} and rerun for every model of {root}")
+        return old
     os.makedirs(folder, exist_ok=True)
     for out, src in list(doc["frames"].items()) + list(doc["goal"].items()):
         images.write_rgb(os.path.join(folder, out), preprocess.read_rgb(os.path.join(data, src)))

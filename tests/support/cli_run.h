@@ -15,9 +15,10 @@ struct CliResult {
 
 // Runs `saferpath ARGUMENTS` with SAFERPATH_PLUGIN_PATH unset, or set to `plugin_path` when given.
 inline CliResult run_cli(const std::string& arguments, const std::string& plugin_path = "") {
-  const std::string env =
-      plugin_path.empty() ? "env -u SAFERPATH_PLUGIN_PATH" : "env SAFERPATH_PLUGIN_PATH='" + plugin_path + "'";
-  const experiment::ShellOutput r = experiment::run_shell(env + " '" + std::string(SAFERPATH_CLI) + "' " + arguments);
+  const std::string env = plugin_path.empty() ? "env -u SAFERPATH_PLUGIN_PATH"
+                                              : "env SAFERPATH_PLUGIN_PATH=" + experiment::shell_word(plugin_path);
+  const experiment::ShellOutput r =
+      experiment::run_shell(env + " " + experiment::shell_word(SAFERPATH_CLI) + " " + arguments);
   return {r.status, r.output};
 }
 
