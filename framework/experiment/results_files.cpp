@@ -68,7 +68,7 @@ std::vector<MethodSummary> write_summary_files(const ExperimentSpec& spec, const
                                                bool figures, const nlohmann::json& manifest) {
   std::vector<MethodSummary> summaries = summarize(spec, records, timings);
   write_text_file(out / "summary.csv", summary_csv(summaries));
-  write_text_file(out / "trials.csv", trials_csv(records));
+  write_text_file(out / "trials.csv", trials_csv(spec, records));
   write_text_file(out / "summary.md", summary_markdown(spec, summaries));
   if (figures && spec.paths_figure)
     for (const MethodSpec& m : spec.methods)

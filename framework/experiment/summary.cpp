@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "saferpath/experiment/goal_approach.h"
 #include "saferpath/random.h"
 
 namespace saferpath::experiment {
@@ -44,20 +45,28 @@ std::string csv_field(const std::string& text) {
   return quoted + "\"";
 }
 
+// Whether the closest approach to a goal means something: a goal mission.
+bool goal_mission(const ExperimentSpec& spec) { return spec.has_goal && spec.success == SuccessRule::kReachGoal; }
+
 }  // namespace
 
-std::string trials_csv(const std::vector<TrialRecord>& records) {
+std::string trials_csv(const ExperimentSpec& spec, const std::vector<TrialRecord>& records) {
   std::ostringstream out;
   out << std::setprecision(10)
       << "trial,method,outcome,success,time_s,path_length_m,collisions,min_clearance_m,final_x_m,final_y_m,"
-         "final_yaw_rad,emergency_activations,failed_frames,solvable,seed\n";
-  for (const TrialRecord& r : records)
+         "final_yaw_rad,emergency_activations,failed_frames,solvable,seed,closest_to_goal_m\n";
+  for (const TrialRecord& r : records) {
     out << r.trial << ',' << csv_field(r.method) << ',' << r.outcome << ',' << (r.success ? 1 : 0) << ',' << r.time
         << ',' << r.path_length << ',' << r.collisions << ',' << r.min_clearance << ',' << r.final_pose.x << ','
         << r.final_pose.y << ',' << r.final_pose.theta << ',' << r.emergency_activations << ',' << r.failed_frames
-        << ',' << (r.solvable ? 1 : 0) << ',' << r.seed << '\n';
+        << ',' << (r.solvable ? 1 : 0) << ',' << r.seed << ',';
+    if (goal_mission(spec)) out << closest_approach(r.path, spec.goal);
+    out << '\n';
+  }
   return out.str();
 }
+
+double near_miss_radius(const ExperimentSpec& spec) { return 2.0 * spec.goal_tolerance; }
 
 Interval wilson_interval(int successes, int n, double z) {
   if (n <= 0) return {0.0, 1.0};
@@ -74,7 +83,7 @@ std::vector<MethodSummary> summarize(const ExperimentSpec& spec, const std::vect
     MethodSummary s;
     s.method = m.name;
     s.label = m.label;
-    std::vector<double> collisions, times, paths, clearances, emergencies;
+    std::vector<double> collisions, times, paths, clearances, emergencies, failed_closest;
     for (const TrialRecord& r : records) {
       if (r.method != m.name) continue;
       ++s.trials;
@@ -87,6 +96,15 @@ std::vector<MethodSummary> summarize(const ExperimentSpec& spec, const std::vect
       clearances.push_back(r.min_clearance);
       emergencies.push_back(r.emergency_activations);
       ++s.outcomes[static_cast<std::size_t>(outcome_from_name(r.outcome))];
+      if (goal_mission(spec) && !r.success) failed_closest.push_back(closest_approach(r.path, spec.goal));
+    }
+    s.failed = static_cast<int>(failed_closest.size());
+    if (!failed_closest.empty()) {
+      s.near_misses = static_cast<int>(std::count_if(failed_closest.begin(), failed_closest.end(),
+                                                     [&](double d) { return d <= near_miss_radius(spec); }));
+      s.failed_closest_median = median(failed_closest);
+      s.failed_closest_min = *std::min_element(failed_closest.begin(), failed_closest.end());
+      s.failed_closest_max = *std::max_element(failed_closest.begin(), failed_closest.end());
     }
     s.success_rate = s.trials ? static_cast<double>(s.successes) / s.trials : 0.0;
     s.success_ci = wilson_interval(s.successes, s.trials);
@@ -139,7 +157,8 @@ std::string summary_csv(const std::vector<MethodSummary>& summaries) {
   std::ostringstream out;
   out << "method,label,trials,successes,success_rate,success_ci_low,success_ci_high,solvable,solvable_successes,"
          "collisions_mean,collisions_sd,"
-         "time_mean,time_sd,path_mean,clearance_mean,clearance_min,emergency_mean";
+         "time_mean,time_sd,path_mean,clearance_mean,clearance_min,emergency_mean,failed,near_misses,"
+         "failed_closest_median,failed_closest_min,failed_closest_max";
   for (std::size_t o = 0; o < kOutcomeCount; ++o) out << ",outcome_" << outcome_name(static_cast<Outcome>(o));
   out << ",paired_trials,mcnemar_only_reference,mcnemar_only_method,mcnemar_p,collision_difference_mean,"
          "collision_difference_ci_low,collision_difference_ci_high";
@@ -153,7 +172,8 @@ std::string summary_csv(const std::vector<MethodSummary>& summaries) {
         << s.success_ci.low << "," << s.success_ci.high << "," << s.solvable << "," << s.solvable_successes << ","
         << s.collisions_mean << "," << s.collisions_sd << ","
         << s.time_mean << "," << s.time_sd << "," << s.path_mean << "," << s.clearance_mean << "," << s.clearance_min
-        << "," << s.emergency_mean;
+        << "," << s.emergency_mean << "," << s.failed << "," << s.near_misses << "," << s.failed_closest_median << ","
+        << s.failed_closest_min << "," << s.failed_closest_max;
     for (int n : s.outcomes) out << "," << n;
     if (s.paired)
       out << "," << s.collision_difference.pairs << "," << s.success_test.only_first << ","
@@ -207,6 +227,20 @@ std::string summary_markdown(const ExperimentSpec& spec, const std::vector<Metho
           << fmt("%+.2f [%+.2f, %+.2f]", s.collision_difference.mean, s.collision_difference.low,
                  s.collision_difference.high)
           << " |\n";
+    }
+  }
+  bool any_failed = false;
+  for (const MethodSummary& s : summaries) any_failed = any_failed || s.failed > 0;
+  if (goal_mission(spec) && any_failed) {
+    out << "\nHow close the failed trials came to the goal: the closest approach of the recorded path (one "
+           "position per camera frame) to it; a near miss came within "
+        << fmt("%.2f", near_miss_radius(spec)) << " m (twice the goal tolerance).\n\n";
+    out << "| Method | Failed | Closest approach, median [min, max] (m) | Near misses |\n|---|---|---|---|\n";
+    for (const MethodSummary& s : summaries) {
+      if (s.failed == 0) continue;
+      out << "| " << s.label << " | " << s.failed << " | "
+          << fmt("%.2f [%.2f, %.2f]", s.failed_closest_median, s.failed_closest_min, s.failed_closest_max) << " | "
+          << s.near_misses << " |\n";
     }
   }
   out << "\nSeeds: " << to_string(spec.seed_set) << " (base " << spec.seed << ")"

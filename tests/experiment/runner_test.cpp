@@ -142,19 +142,25 @@ TEST_F(Runner, TrialsCsvIsTheRecordsAsATableAndTheSummaryNamesTheOverrides) {
   std::string line;
   std::getline(csv, line);
   EXPECT_EQ(line, "trial,method,outcome,success,time_s,path_length_m,collisions,min_clearance_m,final_x_m,final_y_m,"
-                  "final_yaw_rad,emergency_activations,failed_frames,solvable,seed");
+                  "final_yaw_rad,emergency_activations,failed_frames,solvable,seed,closest_to_goal_m");
   for (const TrialRecord& r : records) {
     ASSERT_TRUE(std::getline(csv, line));
     std::vector<std::string> cells;
     std::istringstream row(line);
     for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
-    ASSERT_EQ(cells.size(), 15u) << line;
+    ASSERT_EQ(cells.size(), 16u) << line;
     EXPECT_EQ(std::stoi(cells[0]), r.trial);
     EXPECT_EQ(cells[1], r.method);
     EXPECT_EQ(cells[2], r.outcome);
     EXPECT_NEAR(std::stod(cells[5]), r.path_length, 1e-9 * (1 + r.path_length));
     EXPECT_NEAR(std::stod(cells[8]), r.final_pose.x, 1e-8);
     EXPECT_EQ(std::stoull(cells[14]), r.seed);
+    // The closest approach can be no farther than the final position, and a success is within the tolerance.
+    const double closest = std::stod(cells[15]);
+    EXPECT_LE(closest, norm(Point2{r.final_pose.x, r.final_pose.y} - doc.spec.goal) + 1e-9);
+    if (r.success) {
+      EXPECT_LE(closest, doc.spec.goal_tolerance + 1e-9);
+    }
   }
   EXPECT_FALSE(std::getline(csv, line));
   EXPECT_NE(test::file_text(dir_ / "csv" / "summary.md").find("Overrides applied to the experiment file: `--set trials=2` "
