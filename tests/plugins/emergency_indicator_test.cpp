@@ -133,6 +133,37 @@ TEST_F(Emergency, ReportsStuckAfterTheMaximumRotation) {
   EXPECT_EQ(step(*w, refinement(false, 0), blocked, -M_PI + 0.4).action, Decision::Action::kStop);    // 0.6 rad
 }
 
+TEST_F(Emergency, SweepsBothSidesOfTheStartHeadingBeforeTurningFurther) {
+  // The right half is blocked, so the rotation starts left. With sweep_limit 0.5 rad it turns
+  // back at +0.6 (the first frame past the limit), passes the start heading, and goes on turning
+  // right once past -0.5; a feasible refinement anywhere releases as usual.
+  const test::HalfPlaneField right_blocked(0.1, 0.3, 1.0);
+  const UniformScoreField blocked(1.0);
+  auto s = make("{plugin: emergency_indicator, sweep_limit: 0.5}");
+  EXPECT_GT(step(*s, refinement(false, 0), right_blocked, 0.0).omega, 0.0);
+  EXPECT_GT(step(*s, refinement(false, 0), blocked, 0.3).omega, 0.0);
+  const double back_at[] = {0.6, 0.3, 0.0, -0.3, -0.6, -0.9, -1.2};
+  for (double heading : back_at) EXPECT_LT(step(*s, refinement(false, 0), blocked, heading).omega, 0.0) << heading;
+  const Decision released = step(*s, refinement(true, 7.0), blocked, -1.5);
+  ASSERT_EQ(released.action, Decision::Action::kTrack);
+  EXPECT_DOUBLE_EQ(released.trajectory.poses.back().y, 7.0);
+  // A new activation sweeps again from its own start heading (-1.5): right first this time.
+  const test::HalfPlaneField left_blocked(-0.1, 0.3, -1.0);
+  EXPECT_LT(step(*s, refinement(false, 0), left_blocked, -1.5).omega, 0.0);
+  EXPECT_LT(step(*s, refinement(false, 0), blocked, -1.8).omega, 0.0);
+  EXPECT_GT(step(*s, refinement(false, 0), blocked, -2.1).omega, 0.0);  // 0.6 past its start: back
+  // Without a sweep (the default, the paper's rule) the rotation keeps its direction.
+  auto paper = make("emergency_indicator");
+  step(*paper, refinement(false, 0), right_blocked, 0.0);
+  for (double heading : {0.4, 0.8, 1.2, 1.6, 2.0, 2.4}) EXPECT_GT(step(*paper, refinement(false, 0), blocked, heading).omega, 0.0);
+  // The sweep counts toward max_rotation: 0.6 rad out, 0.6 back to the start, 0.6 past it is 1.8.
+  auto bounded = make("{plugin: emergency_indicator, sweep_limit: 0.5, max_rotation: 2.0}");
+  step(*bounded, refinement(false, 0), right_blocked, 0.0);
+  for (double heading : {0.3, 0.6, 0.3, 0.0, -0.3}) step(*bounded, refinement(false, 0), blocked, heading);
+  EXPECT_EQ(step(*bounded, refinement(false, 0), blocked, -0.6).action, Decision::Action::kRotate);  // 1.8 rad
+  EXPECT_EQ(step(*bounded, refinement(false, 0), blocked, -0.9).action, Decision::Action::kStop);    // 2.1 rad: stuck
+}
+
 TEST_F(Emergency, ResetForgetsTheRotation) {
   auto s = make("emergency_indicator");
   step(*s, refinement(false, 0), UniformScoreField(1.0));

@@ -7,8 +7,12 @@
 // following frames confirm it; it releases only after `release_after` consecutive feasible
 // refinements — each computed on a fresh frame; nothing from before the rotation is ever
 // re-used (the official controller re-queues the pre-rotation data). An infeasible frame while
-// confirming resumes the rotation in the same direction. After `max_rotation` radians of measured
-// rotation without release it reports "stuck" and stops (or keeps turning, see stop_when_stuck).
+// confirming resumes the rotation in the same direction. With `sweep_limit` below pi (beyond the
+// paper) it first searches the headings near the one it started from: having turned sweep_limit
+// toward the freer side without a release, it turns back through the start heading to
+// sweep_limit on the other side, and only then keeps turning (the paper's rule). After
+// `max_rotation` radians of measured rotation (the sweep's included) without release it reports
+// "stuck" and stops (or keeps turning, see stop_when_stuck).
 #include <cmath>
 #include <sstream>
 
@@ -30,6 +34,12 @@ class EmergencyIndicator final : public SafetySupervisor {
     s.add_int("release_after", 1, "Consecutive feasible refinements needed to stop rotating (1: track the first, as the official code re-plans after its rotation)").at_least(1);
     s.add_double("max_rotation", 2 * M_PI, "Measured rotation after which the robot is reported stuck").unit("rad").greater_than(0);
     s.add_bool("stop_when_stuck", true, "Stuck: stop (true) or keep rotating (false)");
+    s.add_double("sweep_limit", M_PI,
+                 "Beyond the paper: search headings within this angle of the start heading on both sides (the freer "
+                 "side first) before turning further; pi (default): the paper's rule, no sweep")
+        .unit("rad")
+        .greater_than(0)
+        .at_most(M_PI);
     s.add_enum("tie_break", "clockwise", {"clockwise", "counterclockwise"},
                "Direction when both sides are equally free (official: clockwise)");
     s.add_double("region_x_min", 0.3, "Near field: start ahead of the robot").unit("m").at_least(0);
@@ -52,6 +62,7 @@ class EmergencyIndicator final : public SafetySupervisor {
         release_after_(static_cast<int>(p.get_int("release_after"))),
         max_rotation_(p.get_double("max_rotation")),
         stop_when_stuck_(p.get_bool("stop_when_stuck")),
+        sweep_limit_(p.get_double("sweep_limit")),
         tie_clockwise_(p.get_enum("tie_break") == "clockwise"),
         logger_(context.logger) {
     region_.x_min = p.get_double("region_x_min");
@@ -75,7 +86,9 @@ class EmergencyIndicator final : public SafetySupervisor {
                                       : "refinement failed the supervisor's tube check (the refiner did not verify it)";
       return start_rotation(request, cause);
     }
-    rotated_ += std::abs(wrap_angle(request.state.pose.theta - last_heading_));
+    const double turned = wrap_angle(request.state.pose.theta - last_heading_);
+    rotated_ += std::abs(turned);
+    offset_ += turned;
     last_heading_ = request.state.pose.theta;
     streak_ = usable ? streak_ + 1 : 0;
     if (streak_ >= release_after_) {
@@ -100,6 +113,14 @@ class EmergencyIndicator final : public SafetySupervisor {
         return d;
       }
     } else {
+      // The sweep: at the limit on the first side, turn back toward the other; at the limit on
+      // the other side, go on turning that way.
+      if (sweep_limit_ < M_PI && sweeps_ < 2 && omega_ * offset_ >= rate_ * sweep_limit_) {
+        ++sweeps_;
+        if (sweeps_ == 1) omega_ = -omega_;
+        logger_.info("emergency sweep: ", sweeps_ == 1 ? "turning back through the start heading" : "turning on",
+                     " at ", offset_, " rad from it");
+      }
       why << "emergency rotation " << (omega_ > 0 ? "left" : "right") << " (" << rotated_ << " rad so far, "
           << streak_ << "/" << release_after_ << " feasible)";
     }
@@ -113,6 +134,8 @@ class EmergencyIndicator final : public SafetySupervisor {
     omega_ = left ? rate_ : -rate_;
     rotating_ = true;
     rotated_ = 0.0;
+    offset_ = 0.0;
+    sweeps_ = 0;
     streak_ = 0;
     last_heading_ = request.state.pose.theta;
     std::ostringstream why;
@@ -126,12 +149,15 @@ class EmergencyIndicator final : public SafetySupervisor {
   int release_after_;
   double max_rotation_;
   bool stop_when_stuck_;
+  double sweep_limit_;
   bool tie_clockwise_;
   NearField region_;
   Logger logger_;
   bool rotating_ = false;
   double omega_ = 0.0;
-  double rotated_ = 0.0;
+  double rotated_ = 0.0;      // measured rotation since the start, |each step| summed
+  double offset_ = 0.0;       // signed heading change since the start (left positive)
+  int sweeps_ = 0;            // sweep limits reached: 0, 1 (turned back), 2 (turning on)
   double last_heading_ = 0.0;
   int streak_ = 0;
 };
