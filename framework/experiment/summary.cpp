@@ -232,8 +232,8 @@ std::string summary_markdown(const ExperimentSpec& spec, const std::vector<Metho
   bool any_failed = false;
   for (const MethodSummary& s : summaries) any_failed = any_failed || s.failed > 0;
   if (goal_mission(spec) && any_failed) {
-    out << "\nHow close the failed trials came to the goal: the closest approach of the recorded path (one "
-           "position per camera frame) to it; a near miss came within "
+    out << "\nHow close the failed trials came to the goal: the closest approach to it of the recorded path "
+           "(one position per camera frame, joined by straight segments); a near miss came within "
         << fmt("%.2f", near_miss_radius(spec)) << " m (twice the goal tolerance).\n\n";
     out << "| Method | Failed | Closest approach, median [min, max] (m) | Near misses |\n|---|---|---|---|\n";
     for (const MethodSummary& s : summaries) {
