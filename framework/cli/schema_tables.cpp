@@ -100,7 +100,7 @@ obstacle, 0 the boundary (`saferpath::kObstacleBoundary`). What decides "safe", 
 | search margin | `search_margin` of the same refiners | `0.02` | The search itself demands <= δ - margin, on its sparser tube (`tube_lateral_points`, `tube_interpolation`), so that its answers survive the dense check against δ. 0 = the official code's search. |
 | passthrough threshold | `threshold` of `passthrough` | `0.0` | The unchanged guidance is feasible when every waypoint (not a tube) scores <= it: the "w/o MP-SVES" control. |
 | tube width d | `tube_width` / `tube_margin` of the refiners, else `robot.width` | `robot.width` | The width of every tube a refiner searches and verifies, and of the emergency indicator's check of claims no refiner verified (`mp_sves` with `verify: false`). |
-| safest sample | none (the obstacle boundary) | `0` | A guidance with `sample_choice: safest` follows the sample whose tube (robot width, 2 cm stations) has the lowest largest score; ties go to the fewest points above 0. |
+| safest sample | none (the obstacle boundary) | `0` | A guidance with `sample_choice: safest` follows the sample whose tube (robot width, 2 cm stations) has the lowest largest score; ties go to the fewest points above 0. `safest_feasible` refines the samples in this order until a refinement is feasible. |
 | free space for the rotation | `free_below` of `emergency_indicator` | `0` | A near-field point counts as free when it scores below this; the indicator turns toward the side with more free points. |
 | robot body | `robot.footprint` | circle, r 0.15 m | The body the simulator checks collisions and clearance with; planning never uses it (it uses `robot.width`). |
 

@@ -184,8 +184,12 @@ const FrameReport& Pipeline::on_frame(const Observation& observation) {
     return finish();
   }
 
-  // 2b. The guidance may ask for its safest sample on this field.
-  if (r.guidance.sample_choice == Guidance::SampleChoice::kSafest && !r.guidance.samples.empty()) {
+  // 2b. The guidance may ask for its safest sample on this field (and, failing its refinement,
+  // for the next safest: `safety_order`).
+  const bool choose_safest = r.guidance.sample_choice == Guidance::SampleChoice::kSafest ||
+                             r.guidance.sample_choice == Guidance::SampleChoice::kSafestFeasible;
+  std::vector<int> safety_order;
+  if (choose_safest && !r.guidance.samples.empty()) {
     for (Trajectory& sample : r.guidance.samples) {
       if (sample.frame != Frame::kRobot) {
         fail_frame("guidance", "samples must be in the robot frame at capture");
@@ -194,17 +198,31 @@ const FrameReport& Pipeline::on_frame(const Observation& observation) {
       sample.capture_pose = capture;
     }
     // Lowest largest tube score over the robot's width; ties: fewest points on obstacles.
-    const int best = safest_trajectory(r.guidance.samples, *r.field, robot_->width, kObstacleBoundary);
-    if (best < 0) {
+    safety_order = rank_by_safety(r.guidance.samples, *r.field, robot_->width, kObstacleBoundary);
+    if (safety_order.empty()) {
       fail_frame("guidance", "no finite sample to choose the safest from");
       return finish();
     }
-    guide = r.guidance.samples[static_cast<std::size_t>(best)];
-    r.guidance.chosen_sample = best;
+    guide = r.guidance.samples[static_cast<std::size_t>(safety_order.front())];
+    r.guidance.chosen_sample = safety_order.front();
   }
+  const std::size_t candidates =
+      r.guidance.sample_choice == Guidance::SampleChoice::kSafestFeasible ? safety_order.size() : 1;
 
-  // 3. Refinement.
-  if (!run(PipelineStage::kRefiner, [&] { r.refinement = refiner_->refine({guide, *r.field, observation.state}); }))
+  // 3. Refinement: of `guide`, then (safest_feasible) of the next safest samples until one is feasible.
+  if (!run(PipelineStage::kRefiner, [&] {
+        r.refinement = refiner_->refine({guide, *r.field, observation.state});
+        r.refined_samples = 1;
+        for (std::size_t k = 1; k < candidates && !r.refinement.feasible; ++k) {
+          const Trajectory& sample = r.guidance.samples[static_cast<std::size_t>(safety_order[k])];
+          Refinement next = refiner_->refine({sample, *r.field, observation.state});
+          ++r.refined_samples;
+          if (!next.feasible) continue;
+          r.refinement = std::move(next);
+          guide = sample;
+          r.guidance.chosen_sample = safety_order[k];
+        }
+      }))
     return finish();
   Trajectory& refined = r.refinement.trajectory;
   if (refined.frame != Frame::kRobot) {  // refused, as a guidance in the wrong frame is

@@ -91,21 +91,34 @@ TubeCheck verify_feasibility(const Trajectory& trajectory, const ScoreField& fie
   return check_tube(trajectory, field, check.width, check.threshold, 0.02, 5, check.first_pose);
 }
 
-int safest_trajectory(const std::vector<Trajectory>& candidates, const ScoreField& field, double width,
-                      double threshold) {
-  int best = -1;
-  TubeCheck best_check;
+std::vector<int> rank_by_safety(const std::vector<Trajectory>& candidates, const ScoreField& field, double width,
+                                double threshold) {
+  struct Ranked {
+    int index;
+    TubeCheck check;
+  };
+  std::vector<Ranked> ranked;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const Trajectory& c = candidates[i];
     if (c.empty() || !c.is_finite()) continue;
-    const TubeCheck check = check_tube(c, field, width, threshold);
-    if (best < 0 || check.max_score < best_check.max_score ||
-        (check.max_score == best_check.max_score && check.violations < best_check.violations)) {
-      best = static_cast<int>(i);
-      best_check = check;
-    }
+    ranked.push_back({static_cast<int>(i), check_tube(c, field, width, threshold)});
   }
-  return best;
+  // check_tube() reads a NaN score as 1, so every max_score is a number and the order is strict.
+  std::sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
+    if (a.check.max_score != b.check.max_score) return a.check.max_score < b.check.max_score;
+    if (a.check.violations != b.check.violations) return a.check.violations < b.check.violations;
+    return a.index < b.index;
+  });
+  std::vector<int> order;
+  order.reserve(ranked.size());
+  for (const Ranked& r : ranked) order.push_back(r.index);
+  return order;
+}
+
+int safest_trajectory(const std::vector<Trajectory>& candidates, const ScoreField& field, double width,
+                      double threshold) {
+  const std::vector<int> order = rank_by_safety(candidates, field, width, threshold);
+  return order.empty() ? -1 : order.front();
 }
 
 }  // namespace saferpath

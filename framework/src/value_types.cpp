@@ -21,6 +21,7 @@ const char* to_string(Guidance::SampleChoice choice) {
   switch (choice) {
     case Guidance::SampleChoice::kAsProposed: return "as_proposed";
     case Guidance::SampleChoice::kSafest: return "safest";
+    case Guidance::SampleChoice::kSafestFeasible: return "safest_feasible";
   }
   return "?";
 }

@@ -71,7 +71,7 @@ class FaultyTracker : public Tracker {
 // `choice` parameter says whether the pipeline should pick the safest.
 class SamplingGuidance : public GuidanceSource {
  public:
-  explicit SamplingGuidance(bool safest) : safest_(safest) {}
+  explicit SamplingGuidance(Guidance::SampleChoice choice) : choice_(choice) {}
   Guidance propose(const Observation&) override {
     Guidance g;
     for (double y : {0.0, 0.5, -0.8})
@@ -79,10 +79,30 @@ class SamplingGuidance : public GuidanceSource {
           Trajectory::from_points({{0, 0}, {0.5, y}, {1.0, y}, {1.5, y}, {2.0, y}}, 0.5, Frame::kRobot));
     g.trajectory = g.samples[0];
     g.chosen_sample = 0;
-    if (safest_) g.sample_choice = Guidance::SampleChoice::kSafest;
+    g.sample_choice = choice_;
     return g;
   }
-  bool safest_;
+  Guidance::SampleChoice choice_;
+};
+
+// A refiner that finds a refinement feasible only when the guidance ends left of `min_end_y`
+// (the guidance itself is the answer), recording the end y of every guidance it is given.
+class SideRefiner : public Refiner {
+ public:
+  SideRefiner(double min_end_y, std::vector<double>* calls) : min_end_y_(min_end_y), calls_(calls) {}
+  Refinement refine(const RefinementRequest& request) override {
+    const double end_y = request.guidance.poses.back().y;
+    calls_->push_back(end_y);
+    Refinement out;
+    out.trajectory = request.guidance;
+    out.feasible = end_y > min_end_y_;
+    out.status = out.feasible ? "feasible" : "infeasible";
+    return out;
+  }
+
+ private:
+  double min_end_y_;
+  std::vector<double>* calls_;
 };
 
 // A disc obstacle of radius 0.3 m at (1.2, 0) in front of the robot: score falls off over 0.5 m.
@@ -182,10 +202,21 @@ class PipelineTest : public ::testing::Test {
     registry_.add(faulty<Refiner, FaultyRefiner>("faulty"));
     registry_.add(faulty<Tracker, FaultyTracker>("faulty"));
     ParameterSchema sampling;
-    sampling.add_enum("choice", "as_proposed", {"as_proposed", "safest"}, "Sample choice to ask for");
+    sampling.add_enum("choice", "as_proposed", {"as_proposed", "safest", "safest_feasible"},
+                      "Sample choice to ask for");
     registry_.add(PluginInfo{GuidanceSource::kKind, "sampling", "three samples", "", sampling,
                              [](const Parameters& p, const PluginContext&) {
-                               return std::make_unique<SamplingGuidance>(p.get_enum("choice") == "safest");
+                               const std::string choice = p.get_enum("choice");
+                               return std::make_unique<SamplingGuidance>(
+                                   choice == "safest"            ? Guidance::SampleChoice::kSafest
+                                   : choice == "safest_feasible" ? Guidance::SampleChoice::kSafestFeasible
+                                                                 : Guidance::SampleChoice::kAsProposed);
+                             }});
+    ParameterSchema side;
+    side.add_double("min_end_y", 0.0, "Feasible only when the guidance ends left of this (m)");
+    registry_.add(PluginInfo{Refiner::kKind, "side", "feasible only for guidance ending left of min_end_y", "",
+                             side, [this](const Parameters& p, const PluginContext&) {
+                               return std::make_unique<SideRefiner>(p.get_double("min_end_y"), &refined_ends_);
                              }});
     registry_.add(PluginInfo{TraversabilityMapper::kKind, "disc", "a disc obstacle ahead", "", ParameterSchema{},
                              [](const Parameters&, const PluginContext&) { return std::make_unique<DiscMapper>(); }});
@@ -207,6 +238,7 @@ class PipelineTest : public ::testing::Test {
 
   StageThreads threads_;
   Gate gate_;
+  std::vector<double> refined_ends_;  // the side refiner's calls: each guidance's end y
 
   std::unique_ptr<Pipeline> make(const std::vector<std::string>& overrides) {
     const std::string file = std::string(SAFERPATH_SOURCE_DIR) + "/configs/pipelines/minimal.yaml";
@@ -374,6 +406,56 @@ TEST_F(PipelineTest, SafestSampleIsRefinedWhenTheGuidanceAsksForIt) {
   EXPECT_DOUBLE_EQ(b.guidance.trajectory.capture_pose.x, 1.0);  // stamped like any guidance
   EXPECT_DOUBLE_EQ(b.guidance.samples[1].capture_pose.theta, 0.3);
   EXPECT_EQ(b.decision.action, Decision::Action::kTrack);
+}
+
+TEST_F(PipelineTest, SafestFeasibleRefinesTheNextSafestSamplesUntilOneIsFeasible) {
+  RobotState s;
+  // Safety order on the disc (see above): sample 2 (y = -0.8), 1 (+0.5), 0 (through the disc).
+  // The side refiner accepts only guidance ending at y > 0: of the three, sample 1.
+  auto safest = make({"pipeline.guidance={plugin: sampling, choice: safest}", "pipeline.mapper=disc",
+                      "pipeline.refiner={plugin: side}"});
+  const FrameReport& a = safest->on_frame(frame(0.0, s));
+  ASSERT_FALSE(a.stage_failed) << a.failure;
+  EXPECT_EQ(a.guidance.chosen_sample, 2);  // safest refines one sample only
+  EXPECT_EQ(a.refined_samples, 1);
+  EXPECT_FALSE(a.refinement.feasible);
+  EXPECT_EQ(refined_ends_, (std::vector<double>{-0.8}));
+
+  refined_ends_.clear();
+  auto feasible = make({"pipeline.guidance={plugin: sampling, choice: safest_feasible}", "pipeline.mapper=disc",
+                        "pipeline.refiner={plugin: side}"});
+  const FrameReport& b = feasible->on_frame(frame(0.0, s));
+  ASSERT_FALSE(b.stage_failed) << b.failure;
+  EXPECT_EQ(refined_ends_, (std::vector<double>{-0.8, 0.5}));  // safest first; stops at the feasible one
+  EXPECT_EQ(b.refined_samples, 2);
+  EXPECT_EQ(b.guidance.chosen_sample, 1);
+  EXPECT_TRUE(b.refinement.feasible);
+  EXPECT_DOUBLE_EQ(b.refinement.trajectory.poses.back().y, 0.5);
+  EXPECT_DOUBLE_EQ(b.guidance.trajectory.poses.back().y, 0.5);  // the guidance followed is the one refined
+  EXPECT_EQ(b.decision.action, Decision::Action::kTrack);
+
+  // No sample is feasible: every one is tried, and the safest sample's refinement is reported.
+  refined_ends_.clear();
+  auto none = make({"pipeline.guidance={plugin: sampling, choice: safest_feasible}", "pipeline.mapper=disc",
+                    "pipeline.refiner={plugin: side, min_end_y: 1.0}"});
+  const FrameReport& c = none->on_frame(frame(0.0, s));
+  ASSERT_FALSE(c.stage_failed) << c.failure;
+  EXPECT_EQ(refined_ends_, (std::vector<double>{-0.8, 0.5, 0.0}));
+  EXPECT_EQ(c.refined_samples, 3);
+  EXPECT_EQ(c.guidance.chosen_sample, 2);
+  EXPECT_FALSE(c.refinement.feasible);
+  EXPECT_DOUBLE_EQ(c.refinement.trajectory.poses.back().y, -0.8);
+  EXPECT_EQ(c.decision.reason, "refinement infeasible, tracked anyway");  // the passthrough supervisor
+}
+
+TEST(SafestTrajectory, RankingIsTheSafestFirstOrderWithoutUnusableCandidates) {
+  const test::HalfPlaneField field(0.0, 1.0);  // obstacle where y < 0, score -y
+  const auto line = [](double y) { return Trajectory::from_points({{0, y}, {1, y}, {2, y}}, 0.5, Frame::kRobot); };
+  Trajectory broken = line(5.0);
+  broken.poses[1].x = kNaN;
+  EXPECT_EQ(rank_by_safety({line(0.2), broken, line(0.6), line(0.4), line(0.6), Trajectory{}}, field, 0.2),
+            (std::vector<int>{2, 4, 3, 0}));
+  EXPECT_TRUE(rank_by_safety({broken}, field, 0.2).empty());
 }
 
 TEST(SafestTrajectory, LowestMaximumThenFewestViolationsThenLowestIndex) {

@@ -22,6 +22,9 @@ struct Guidance {
     kSafest,      // once the frame's score field exists and before refinement, the pipeline
                   // replaces `trajectory` by the sample whose safety tube scores lowest on it
                   // (safest_trajectory() in tube.h, the robot's width) and sets chosen_sample
+    kSafestFeasible,  // as kSafest, and when the refinement of that sample is infeasible the
+                      // pipeline refines the others, safest first (rank_by_safety()), and follows
+                      // the first with a feasible refinement; none: the safest sample's refinement
   };
 
   Status status = Status::kOk;
@@ -39,6 +42,6 @@ struct Guidance {
 };
 
 const char* to_string(Guidance::Status status);
-const char* to_string(Guidance::SampleChoice choice);  // "as_proposed", "safest"
+const char* to_string(Guidance::SampleChoice choice);  // "as_proposed", "safest", "safest_feasible"
 
 }  // namespace saferpath

@@ -33,6 +33,8 @@ struct FrameReport {
   Guidance guidance;
   std::shared_ptr<const ScoreField> field;  // null if the mapper failed
   Refinement refinement;
+  int refined_samples = 0;  // refiner calls this frame: 1, or up to the sample count with
+                            // sample_choice kSafestFeasible; 0 if the frame ended before refinement
   Decision decision;        // odom frame for kTrack
   bool stage_failed = false;  // a stage threw or returned non-finite values
   std::string failure;        // which stage and why

@@ -69,4 +69,10 @@ TubeCheck verify_feasibility(const Trajectory& trajectory, const ScoreField& fie
 int safest_trajectory(const std::vector<Trajectory>& candidates, const ScoreField& field, double width,
                       double threshold = kObstacleBoundary);
 
+// Every candidate that safest_trajectory() may choose, safest first, in its order (lowest
+// maximum score, then fewer points above `threshold`, then lower index); empty and non-finite
+// candidates are left out. safest_trajectory() is the first entry (or -1 when this is empty).
+std::vector<int> rank_by_safety(const std::vector<Trajectory>& candidates, const ScoreField& field, double width,
+                                double threshold = kObstacleBoundary);
+
 }  // namespace saferpath

@@ -21,6 +21,13 @@
 namespace saferpath {
 namespace {
 
+// The pipeline's sample choice for a `sample_choice` value (first = sample 0 as proposed).
+Guidance::SampleChoice sample_choice(const std::string& value) {
+  if (value == "safest") return Guidance::SampleChoice::kSafest;
+  if (value == "safest_feasible") return Guidance::SampleChoice::kSafestFeasible;
+  return Guidance::SampleChoice::kAsProposed;
+}
+
 class NomadGuidance final : public GuidanceSource {
  public:
   static ParameterSchema schema() {
@@ -40,9 +47,10 @@ class NomadGuidance final : public GuidanceSource {
     s.add_doubles("action_min", {-2.5, -4.0}, "ACTION_STATS min of the per-step (dx, dy), model units").length(2, 2);
     s.add_doubles("action_max", {5.0, 4.0}, "ACTION_STATS max of the per-step (dx, dy), model units").length(2, 2);
     models::add_metric_parameters(s);
-    s.add_enum("sample_choice", "first", {"first", "safest"},
+    s.add_enum("sample_choice", "first", {"first", "safest", "safest_feasible"},
                "first: refine sample 0 (official); safest: the pipeline refines the sample whose safety tube scores "
-               "lowest on the frame's score field");
+               "lowest on the frame's score field; safest_feasible: as safest, then the next safest until a "
+               "refinement is feasible");
     s.add_check([](const Parameters& p) {
       for (std::size_t i = 0; i < 2; ++i)
         if (!(p.get_doubles("action_min")[i] < p.get_doubles("action_max")[i]))
@@ -53,7 +61,7 @@ class NomadGuidance final : public GuidanceSource {
 
   NomadGuidance(const Parameters& p, const PluginContext& context)
       : explore_(p.get_enum("mode") == "explore"),
-        safest_(p.get_enum("sample_choice") == "safest"),
+        sample_choice_(sample_choice(p.get_enum("sample_choice"))),
         seed_(context.seed),
         queue_(static_cast<std::size_t>(p.get_int("context_size")),
                [size = models::input_size(p)](const cv::Mat& rgb) {
@@ -139,7 +147,7 @@ class NomadGuidance final : public GuidanceSource {
     }
     g.trajectory = g.samples.front();
     g.chosen_sample = 0;
-    if (safest_) g.sample_choice = Guidance::SampleChoice::kSafest;
+    g.sample_choice = sample_choice_;
     g.message = m.str();
     if (logger_.enabled(LogLevel::kDebug)) logger_.debug("frame ", observation.sequence, ": ", g.message);
     return g;
@@ -147,7 +155,7 @@ class NomadGuidance final : public GuidanceSource {
 
  private:
   bool explore_;
-  bool safest_;
+  Guidance::SampleChoice sample_choice_;
   std::uint64_t seed_;
   models::ContextQueue queue_;
   models::MetricSettings metric_;
