@@ -108,7 +108,7 @@ target_include_directories(safety_nlp_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugin
 add_dependencies(solver_refiner_tests saferpath_refiner_nlopt saferpath_refiner_ipopt saferpath_refiner_scaling_nlp)
 
 # The experiment runner (closed-loop trials in the simulator, results folders).
-saferpath_add_test(experiment_tests LABELS core SOURCES experiment/runner_test.cpp experiment/sweep_test.cpp experiment/shards_test.cpp experiment/goal_approach_test.cpp
+saferpath_add_test(experiment_tests LABELS core SOURCES experiment/runner_test.cpp experiment/sweep_test.cpp experiment/shards_test.cpp experiment/goal_approach_test.cpp experiment/method_selection_test.cpp
   LINK saferpath::experiment nlohmann_json::nlohmann_json)
 # Seeded mutations of the shipped configs: validation never crashes; what it accepts runs.
 saferpath_add_test(config_mutation_tests LABELS core SOURCES config/mutation_test.cpp LINK saferpath::experiment opencv_core)

@@ -5,6 +5,7 @@ add_executable(saferpath
   config_commands.cpp
   dry_run.cpp
   run_command.cpp
+  experiment_arguments.cpp
   replay_command.cpp
   replay_inputs.cpp
   replay_folder_source.cpp

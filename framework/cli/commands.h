@@ -3,6 +3,7 @@
 // problems to stderr.
 
 #include "arguments.h"
+#include "saferpath/experiment/experiment_spec.h"
 #include "saferpath/plugin_registry.h"
 
 namespace saferpath::cli {
@@ -20,6 +21,12 @@ int topomap_from_bag(const Arguments& args);
 int dataset_generate(const Arguments& args);
 int merge(const Arguments& args);
 int slurm(const Arguments& args);
+
+// The experiment of a `run` / `slurm` command line (its one positional EXPERIMENT), with its
+// `--set` overrides and, with `--methods PATTERNS`, only the methods those select
+// (experiment/method_selection.h); a selection that matches nothing is a UsageError.
+experiment::ExperimentDocument load_experiment_arguments(const Arguments& args, PluginRegistry& registry,
+                                                         experiment::SeedSet seeds);
 
 // The one rule for plugin libraries that failed to load (docs/cli.md, "Exit codes"): every
 // command carries on with the libraries that loaded (each failure was printed as it happened),

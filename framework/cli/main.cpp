@@ -23,12 +23,13 @@ commands:
   config reference                  print the configuration reference (docs/configuration.md)
   dry-run FILE [--frames N] [--frame-rate HZ] [--control-rate HZ] [--set k=v ...]
                                     run a pipeline over synthetic frames with a kinematic robot
-  run EXPERIMENT [--seeds evaluation|tuning] [--trials N] [--jobs J] [--workers processes|threads] [--out DIR] [--resume] [--quiet] [--shard K/N] [--set k=v ...]
+  run EXPERIMENT [--seeds evaluation|tuning] [--trials N] [--jobs J] [--workers processes|threads] [--out DIR] [--resume] [--quiet] [--shard K/N] [--set k=v ...] [--methods PATTERNS]
                                     run an experiment in the simulator; print its table
-                                    (--shard: only part K of N, into DIR/shards/K; then merge)
+                                    (--shard: only part K of N, into DIR/shards/K; then merge;
+                                    --methods a,b_*: only the methods these names or patterns match)
   merge DIR [--no-figures]          merge the shards of DIR/shards/ into DIR; print the table
   slurm EXPERIMENT --shards N --out DIR [--partition P] [--time T] [--cpus C] [--mem M] [--account A] [--qos Q]
-        [--setup LINE ...] [--sbatch-option OPT ...] [--seeds S] [--trials N] [--set k=v ...] [--dry-run] [--wait]
+        [--setup LINE ...] [--sbatch-option OPT ...] [--seeds S] [--trials N] [--set k=v ...] [--methods PATTERNS] [--dry-run] [--wait]
                                     write a Slurm array job of N shards and a dependent merge job; submit them
   replay FILE (--images DIR [--odom CSV] | --bag FILE --image-topic T [--odom-topic O]) [--out DIR] [--video] [--strict]
          [--frame-rate HZ] [--control-rate HZ] [--set k=v ...]
@@ -73,11 +74,12 @@ int run(const std::vector<std::string>& words) {
   if (command == "validate") return validate(parse_arguments(rest(1), {"--set"}, {}));
   if (command == "run")
     return saferpath::cli::run(
-        parse_arguments(rest(1), {"--set", "--seeds", "--trials", "--jobs", "--workers", "--out", "--shard"}, {"--resume", "--quiet"}));
+        parse_arguments(rest(1), {"--set", "--methods", "--seeds", "--trials", "--jobs", "--workers", "--out", "--shard"},
+                        {"--resume", "--quiet"}));
   if (command == "merge") return merge(parse_arguments(rest(1), {}, {"--no-figures"}));
   if (command == "slurm")
     return slurm(parse_arguments(rest(1),
-                                 {"--set", "--seeds", "--trials", "--shards", "--out", "--partition", "--time", "--cpus", "--mem",
+                                 {"--set", "--methods", "--seeds", "--trials", "--shards", "--out", "--partition", "--time", "--cpus", "--mem",
                                   "--account", "--qos", "--setup", "--sbatch-option"},
                                  {"--dry-run", "--wait"}));
   if (command == "replay")

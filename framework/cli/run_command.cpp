@@ -37,6 +37,7 @@ std::string resume_command(const Arguments& args, const std::string& out) {
   if (args.has("--seeds")) command += " --seeds " + shell_word(args.value("--seeds"));
   if (args.has("--trials")) command += " --trials " + shell_word(args.value("--trials"));
   for (const std::string& s : args.values("--set")) command += " --set " + shell_word(s);
+  if (args.has("--methods")) command += " --methods " + shell_word(args.value("--methods"));
   if (args.has("--shard")) command += " --shard " + shell_word(args.value("--shard"));
   return command + " --out " + shell_word(out) + " --resume";
 }
@@ -50,8 +51,7 @@ int run(const Arguments& args) {
   if (seeds != "evaluation" && seeds != "tuning")
     throw UsageError("--seeds must be 'evaluation' or 'tuning', not '" + seeds + "'");
   const experiment::SeedSet seed_set = seeds == "tuning" ? experiment::SeedSet::kTuning : experiment::SeedSet::kEvaluation;
-  const experiment::ExperimentDocument doc =
-      experiment::load_experiment(args.positional[0], args.values("--set"), registry, seed_set);
+  const experiment::ExperimentDocument doc = load_experiment_arguments(args, registry, seed_set);
   experiment::RunOptions options;
   options.jobs = static_cast<int>(args.integer("--jobs", 1, 1, 256));
   // Processes by default: Ipopt solves (MUMPS) run one per process at a time, and Ipopt's

@@ -99,9 +99,8 @@ int slurm(const Arguments& args) {
   const std::string seeds = args.value("--seeds", "evaluation");
   if (seeds != "evaluation" && seeds != "tuning")
     throw UsageError("--seeds must be 'evaluation' or 'tuning', not '" + seeds + "'");
-  const experiment::ExperimentDocument doc = experiment::load_experiment(
-      args.positional[0], args.values("--set"), registry,
-      seeds == "tuning" ? experiment::SeedSet::kTuning : experiment::SeedSet::kEvaluation);
+  const experiment::ExperimentDocument doc = load_experiment_arguments(
+      args, registry, seeds == "tuning" ? experiment::SeedSet::kTuning : experiment::SeedSet::kEvaluation);
   const long trials = args.integer("--trials", doc.spec.trials, 1, 1000000);
   const long units = trials * static_cast<long>(doc.spec.methods.size());
   if (shards > units)
@@ -120,6 +119,7 @@ int slurm(const Arguments& args) {
   job.run_options = {"--seeds", seeds};
   if (args.has("--trials")) job.run_options.insert(job.run_options.end(), {"--trials", std::to_string(trials)});
   for (const std::string& s : args.values("--set")) job.run_options.insert(job.run_options.end(), {"--set", s});
+  if (args.has("--methods")) job.run_options.insert(job.run_options.end(), {"--methods", args.value("--methods")});
   job.cpus = static_cast<int>(args.integer("--cpus", 1, 1, 4096));
   job.partition = args.value("--partition");
   job.time = args.value("--time");

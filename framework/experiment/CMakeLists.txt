@@ -10,7 +10,7 @@ add_custom_target(saferpath_git_revision
   BYPRODUCTS ${SAFERPATH_REVISION_HEADER}
   COMMENT "Git revision for manifest.json")
 
-add_library(saferpath_experiment SHARED experiment_spec.cpp trial.cpp topomap_recording.cpp procedural_worlds.cpp dataset_generation.cpp text_files.cpp records.cpp summary.cpp paired_statistics.cpp runner.cpp results_lock.cpp progress_line.cpp file_digest.cpp figures.cpp worker_processes.cpp sweep.cpp shards.cpp results_files.cpp shell_words.cpp goal_approach.cpp)
+add_library(saferpath_experiment SHARED experiment_spec.cpp trial.cpp topomap_recording.cpp procedural_worlds.cpp dataset_generation.cpp text_files.cpp records.cpp summary.cpp paired_statistics.cpp runner.cpp results_lock.cpp progress_line.cpp file_digest.cpp figures.cpp worker_processes.cpp sweep.cpp shards.cpp results_files.cpp shell_words.cpp goal_approach.cpp method_selection.cpp)
 add_library(saferpath::experiment ALIAS saferpath_experiment)
 set_target_properties(saferpath_experiment PROPERTIES
   OUTPUT_NAME saferpath_experiment VERSION ${PROJECT_VERSION} SOVERSION ${SAFERPATH_ABI_MAJOR} EXPORT_NAME experiment)

@@ -217,6 +217,35 @@ TEST(Cli, ASignalEndsARunWithItsFinishedTrialsSavedAndTheResumeCommand) {
   fs::remove_all(out);
 }
 
+TEST(Cli, MethodsRunsOnlyTheSelectedMethodsAndRefusesAPatternThatMatchesNone) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / "saferpath_cli_methods";
+  fs::remove_all(out);
+  const std::string smoke = source("configs/experiments/smoke_corridor.yaml");
+  Result r = run("run " + smoke + " --trials 1 --methods 'safer*,nothing_*' --out " + out.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("no method matches 'nothing_*'; the experiment's methods: baseline, saferpath"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  r = run("run " + smoke + " --trials 1 --quiet --methods 'safer*' --out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("| SaferPath | 1 |"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("Baseline"), std::string::npos) << r.output;
+  std::ifstream trials(out / "trials.jsonl");
+  std::string line;
+  std::vector<std::string> lines;
+  while (std::getline(trials, line))
+    if (!line.empty()) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_NE(lines[0].find("\"method\":\"saferpath\""), std::string::npos) << lines[0];
+  // The same selection resumes the folder (nothing left to run).
+  r = run("run " + smoke + " --trials 1 --quiet --methods 'safer*' --out " + out.string() + " --resume");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("(0 trials run, 1 resumed)"), std::string::npos) << r.output;
+  fs::remove_all(out);
+}
+
 TEST(Cli, SizesExtentsAndCoefficientsHaveBoundsAndWhatValidatesRunsOrFailsInOurWords) {
   const std::string smoke = source("configs/experiments/smoke_corridor.yaml");
   const auto refused = [&](const std::string& set, const std::string& rule) {
