@@ -1,6 +1,8 @@
 # Paper Table I, scene A with learned guidance: each sim-trained model with its
 # upstream PD controller (the paper's baseline), tracked by the MPC (control), and SaferPath on it.
 # Same scene, seeds and robot as ../unseen_obstacles_a.yaml.
+# `nomad_saferpath_safest`: SaferPath on NoMaD refining the safest of its samples on each frame's
+# score field (`sample_choice: safest`, beyond the official code, which takes sample 0).
 name: learned_unseen_obstacles_a
 description: "Table I, scene A: unseen boxes along both sides of the corridor; sim-trained GNM, ViNT, NoMaD (TurtleBot3, pitched camera)."
 guidance_note: "sim-trained GNM, ViNT, NoMaD (models/sim/*/manifest.json: trained on configs/datasets/sim_nav.yaml, no paper scene and no zig-zag corridor in the data) on a topomap recorded per trial on the prior layer."
@@ -22,3 +24,4 @@ methods:
   nomad_baseline: {label: "NoMaD (+ PD)", extends: ../../../methods/baseline_sim_nomad.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
   nomad_mpc: {label: "NoMaD + MPC (control)", extends: ../../../methods/guidance_mpc.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
   nomad_saferpath: {label: "SaferPath on NoMaD", extends: ../../../methods/saferpath.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
+  nomad_saferpath_safest: {label: "SaferPath on NoMaD, safest sample", extends: ../../../methods/saferpath.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml, sample_choice: safest}}}

@@ -3,6 +3,8 @@
 # Same scene, seeds and robot as ../unseen_obstacles_b.yaml.
 # `*_saferpath_memory`: the same SaferPath with the metric memory (the `octomap` mapper around its TSM;
 # docs/results.md, "Metric memory with OctoMap"), paired with SaferPath on the same model.
+# `nomad_saferpath_safest`: SaferPath on NoMaD refining the safest of its samples on each frame's
+# score field (`sample_choice: safest`, beyond the official code, which takes sample 0).
 name: learned_unseen_obstacles_b
 description: "Table I, scene B: unseen boxes along the sides and obstacles in the middle; sim-trained GNM, ViNT, NoMaD (TurtleBot3, pitched camera)."
 guidance_note: "sim-trained GNM, ViNT, NoMaD (models/sim/*/manifest.json: trained on configs/datasets/sim_nav.yaml, no paper scene and no zig-zag corridor in the data) on a topomap recorded per trial on the prior layer."
@@ -26,3 +28,4 @@ methods:
   nomad_baseline: {label: "NoMaD (+ PD)", extends: ../../../methods/baseline_sim_nomad.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
   nomad_mpc: {label: "NoMaD + MPC (control)", extends: ../../../methods/guidance_mpc.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
   nomad_saferpath: {label: "SaferPath on NoMaD", extends: ../../../methods/saferpath.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml}}}
+  nomad_saferpath_safest: {label: "SaferPath on NoMaD, safest sample", extends: ../../../methods/saferpath.yaml, pipeline: {guidance: {extends: ../../../guidance/sim_nomad.yaml, sample_choice: safest}}}
